@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(ssao VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Deterministic CPU rasterizer and screen-space ambient occlusion")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SSAO_BUILD_TESTS "Build the test suite" ON)
+option(SSAO_BUILD_BENCH "Build the benchmarks" ON)
+option(SSAO_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
+option(SSAO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Dependencies: all from Debian 12 packages (see README "Dependencies").
+find_package(glm CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)
+# OpenImageIO 2.4's CMake package names /usr/include/opencv4 as an include directory, which breaks
+# the generate step when OpenCV's headers are absent; pkg-config describes the same library cleanly.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# Determinism: no contraction of a*b+c into FMA, no fast-math, no GLM SIMD.
+add_library(ssao_build_flags INTERFACE)
+target_compile_options(ssao_build_flags INTERFACE -ffp-contract=off -fno-fast-math -Wall -Wextra)
+if(SSAO_SANITIZE)
+  target_compile_options(ssao_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                    -fno-sanitize-recover=undefined)
+  target_link_options(ssao_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+install(TARGETS ssao_build_flags EXPORT ssaoTargets)
+
+add_subdirectory(scenes)
+add_subdirectory(raster)
+add_subdirectory(ssao)
+add_subdirectory(tool)
+
+if(SSAO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SSAO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Exported CMake package: find_package(ssao) gives ssao::scenes, ssao::raster, ssao::ssao.
+install(EXPORT ssaoTargets NAMESPACE ssao:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ssao)
+configure_package_config_file(cmake/ssaoConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ssaoConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ssao)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ssaoConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ssaoConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/ssaoConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ssao)

@@ -1,0 +1,42 @@
+// Camera with glm::lookAt / glm::perspective conventions, computed without libm so that the
+// matrices have the same bits on every platform.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace ssao {
+
+struct Camera {
+    glm::vec3 eye{0.0f, 0.0f, 1.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovy_deg = 60.0f; // vertical field of view, in (0, 180)
+    float near = 0.1f;
+    float far = 100.0f;
+    int width = 1280;
+    int height = 720;
+};
+
+// Throws ssao::Error naming the first bad field (non-finite values, eye == target, up parallel to
+// the view direction, fov outside [0.01, 179.99] degrees, near <= 0, far <= near, sizes outside
+// [1, 65536] or more than 2^28 pixels).
+void validate_camera(const Camera& camera);
+
+// tan(x) for |x| < pi/2, correctly rounded to float in all tested cases: evaluated in double as
+// sin/cos Taylor series in a fixed order, using only + - * /. Replaces std::tan, whose last bit is
+// the platform's.
+float tan_deterministic(float x);
+
+// Square root and sin/cos companions with the same guarantees (sqrt is IEEE-exact already).
+double sin_deterministic(double x); // any finite x (reduced by multiples of 2*pi in double)
+double cos_deterministic(double x);
+
+// Same matrix as glm::lookAt(eye, target, up) (right-handed, looking down -Z).
+glm::mat4 view_matrix(const Camera& camera);
+
+// Same matrix as glm::perspective(glm::radians(fovy), width / height, near, far), GL's [-1, 1]
+// clip-space depth, with tan_deterministic in place of std::tan.
+glm::mat4 projection_matrix(const Camera& camera);
+
+} // namespace ssao

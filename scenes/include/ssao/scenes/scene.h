@@ -1,0 +1,43 @@
+// Loading meshes, view files and scene files.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "ssao/scenes/camera.h"
+#include "ssao/scenes/mesh.h"
+
+namespace ssao {
+
+struct LoadStats {
+    size_t vertices = 0;          // OpenMesh's vertex count (after its non-manifold duplication)
+    size_t triangles = 0;         // after triangulating polygons
+    bool file_normals = false;    // the file carried vertex normals
+    size_t normals_replaced = 0;  // file normals that were zero, non-finite or missing
+};
+
+// Loads OBJ, PLY, OFF or STL (by extension, case-insensitive) through OpenMesh, after validating
+// the file so that hostile input gets a clear ssao::Error naming the file (and line or element
+// where the format allows) and bounded memory. Polygons are triangulated. Normals come from the
+// file when present (normalized; zero, non-finite or missing ones replaced by the area-weighted
+// normal), otherwise area-weighted vertex normals.
+Mesh load_mesh(const std::filesystem::path& path, LoadStats* stats = nullptr);
+
+// A built-in procedural mesh by name ("plane", "box", "sphere", ...; see docs/scene-format.md).
+Mesh builtin_mesh(const std::string& name);
+
+// Everything a render needs: world-space triangles and a camera.
+struct Scene {
+    std::string name; // file stem, for default output names
+    Mesh mesh;
+    Camera camera;
+};
+
+// Reads a `.view` file (format: ../shared/meshes/VIEW_FORMAT.md) or a `.scene` file
+// (docs/scene-format.md), chosen by extension. Paths inside are relative to the file.
+Scene load_scene(const std::filesystem::path& path);
+
+// The bundled default scene that needs no file at all.
+Scene default_scene();
+
+} // namespace ssao

@@ -1,0 +1,29 @@
+// The in-memory API: mesh + camera -> depth, normals, AO. No file system access.
+#pragma once
+
+#include "ssao/ao/ssao.h"
+#include "ssao/scenes/camera.h"
+
+namespace ssao {
+
+struct Frame {
+    GBuffer gbuffer;
+    FloatPlane ao_raw, ao;
+    KernelPath path = KernelPath::scalar; // the path that ran
+    double raster_ms = 0, ssao_ms = 0, blur_ms = 0;
+};
+
+struct FrameHashes {
+    uint64_t depth = 0, normal = 0, prim_id = 0, ao_raw = 0, ao = 0;
+    bool operator==(const FrameHashes& o) const;
+    bool operator!=(const FrameHashes& o) const { return !(*this == o); }
+};
+
+Frame render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params,
+                   KernelPath path = KernelPath::automatic, int threads = 1);
+FrameHashes hash_frame(const Frame& frame);
+
+// The default radius for a scene: a fixed fraction of its bounding-box diagonal.
+float default_radius(const Mesh& mesh);
+
+} // namespace ssao

@@ -1,0 +1,14 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# One Catch2 binary for the whole suite; each test_*.cpp is one area (scenes, raster, ssao, ...).
+file(GLOB SSAO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(ssao_tests main.cpp test_support.cpp ${SSAO_TEST_SOURCES})
+target_link_libraries(ssao_tests PRIVATE ssao::ssao ssao::raster ssao::scenes Catch2::Catch2
+                                         ssao_build_flags)
+get_filename_component(SSAO_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+target_compile_definitions(ssao_tests PRIVATE
+  SSAO_SHARED_DIR="${SSAO_SHARED_DIR}"
+  SSAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SSAO_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+catch_discover_tests(ssao_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,1 @@
+# Benchmarks: separate programs that print figures (never timed unit tests).

@@ -1,0 +1,59 @@
+// What the per-ISA kernels receive: plain pointers and numbers only. The ISA translation units are
+// compiled with -msse4.1 / -mavx2 / -mavx512f, so they must not instantiate inline code shared with
+// the rest of the program (STL, glm): the linker could keep their copy for everyone.
+#pragma once
+
+#include <cstddef>
+
+namespace ssao::detail {
+
+struct AoJob {
+    // G-buffer, row 0 at the bottom, `stride` floats per row.
+    const float* depth;
+    const float *nx, *ny, *nz;
+    size_t stride;
+    int width, height;
+    float* out; // raw AO, same stride
+    // Sample kernel, structure of arrays.
+    const float *kx, *ky, *kz;
+    int samples;
+    // Noise texture, row-major, noise_size^2 entries.
+    const float *rx, *ry, *rz;
+    int noise_size;
+    bool hemisphere;
+    // Projection (see Projection in ssao.h).
+    float p00, p11, inv_p00, inv_p11, inv_p32, p22_over_p32;
+    float radius, inv_radius, bias_eye;
+    int falloff_power;
+};
+
+struct BlurJob {
+    const float* in;    // AO input
+    float* out;         // AO output
+    const float* depth; // eye distance -z (+inf for background), same stride
+    size_t stride;
+    int width, height;
+    int lo, hi; // tap offsets lo..hi (lo <= 0 <= hi)
+    bool depth_aware;
+    float tolerance; // relative eye-distance difference still mixed
+};
+
+// Rows [y0, y1) of raw AO.
+using AoRowsFn = void (*)(const AoJob&, int y0, int y1);
+// Horizontal pass over rows [y0, y1) from job.in to job.out, vertical pass likewise.
+using BlurRowsFn = void (*)(const BlurJob&, int y0, int y1);
+
+void ao_rows_scalar(const AoJob&, int, int);
+void blur_h_scalar(const BlurJob&, int, int);
+void blur_v_scalar(const BlurJob&, int, int);
+void ao_rows_sse41(const AoJob&, int, int);
+void blur_h_sse41(const BlurJob&, int, int);
+void blur_v_sse41(const BlurJob&, int, int);
+void ao_rows_avx2(const AoJob&, int, int);
+void blur_h_avx2(const BlurJob&, int, int);
+void blur_v_avx2(const BlurJob&, int, int);
+void ao_rows_avx512(const AoJob&, int, int);
+void blur_h_avx512(const BlurJob&, int, int);
+void blur_v_avx512(const BlurJob&, int, int);
+
+} // namespace ssao::detail

@@ -1,0 +1,57 @@
+#include "ssao/ao/pipeline.h"
+
+#include <chrono>
+
+namespace ssao {
+
+namespace {
+double now_ms() {
+    using namespace std::chrono;
+    return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+} // namespace
+
+bool FrameHashes::operator==(const FrameHashes& o) const {
+    return depth == o.depth && normal == o.normal && prim_id == o.prim_id && ao_raw == o.ao_raw &&
+           ao == o.ao;
+}
+
+Frame render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params,
+                   KernelPath path, int threads) {
+    validate_camera(camera);
+    validate(params);
+    Frame f;
+    f.path = resolve_kernel_path(path);
+    const glm::mat4 view = view_matrix(camera), proj = projection_matrix(camera);
+    RasterParams rp;
+    rp.width = camera.width;
+    rp.height = camera.height;
+    rp.threads = threads;
+    double t0 = now_ms();
+    f.gbuffer = rasterize(mesh, view, proj, rp);
+    double t1 = now_ms();
+    const Projection p = make_projection(proj);
+    f.ao_raw = compute_ao(f.gbuffer, p, params, f.path, threads);
+    double t2 = now_ms();
+    f.ao = blur_ao(f.ao_raw, f.gbuffer, p, params, f.path, threads);
+    double t3 = now_ms();
+    f.raster_ms = t1 - t0;
+    f.ssao_ms = t2 - t1;
+    f.blur_ms = t3 - t2;
+    return f;
+}
+
+FrameHashes hash_frame(const Frame& f) {
+    FrameHashes h;
+    h.depth = hash_plane(f.gbuffer.depth);
+    const FloatPlane* n[3] = {&f.gbuffer.nx, &f.gbuffer.ny, &f.gbuffer.nz};
+    h.normal = hash_planes(n, 3);
+    h.prim_id = hash_plane(f.gbuffer.prim_id);
+    h.ao_raw = hash_plane(f.ao_raw);
+    h.ao = hash_plane(f.ao);
+    return h;
+}
+
+float default_radius(const Mesh& mesh) { return 0.03f * mesh_bounds(mesh).diagonal(); }
+
+} // namespace ssao

@@ -1,0 +1,136 @@
+// A thin SIMD wrapper (in the spirit of Intel's Masked Occlusion Culling): the SSAO kernel is
+// written once against these lane types and compiled once per ISA. Only IEEE-exact operations are
+// exposed: no reciprocal or rsqrt approximations, no FMA.
+#pragma once
+
+#include <immintrin.h>
+
+#include <cstddef>
+
+namespace ssao::detail {
+namespace {
+
+#if defined(SSAO_ISA_SSE41)
+struct Lanes {
+    static constexpr int kWidth = 4;
+    using F = __m128;
+    using I = __m128i;
+    using M = __m128; // all-ones lanes
+    static F set1(float v) { return _mm_set1_ps(v); }
+    static F zero() { return _mm_setzero_ps(); }
+    static F load(const float* p) { return _mm_loadu_ps(p); }
+    static void store(float* p, F v) { _mm_storeu_ps(p, v); }
+    static F iota() { return _mm_setr_ps(0, 1, 2, 3); }
+    static F add(F a, F b) { return _mm_add_ps(a, b); }
+    static F sub(F a, F b) { return _mm_sub_ps(a, b); }
+    static F mul(F a, F b) { return _mm_mul_ps(a, b); }
+    static F div(F a, F b) { return _mm_div_ps(a, b); }
+    static F sqrt(F a) { return _mm_sqrt_ps(a); }
+    static F floor(F a) { return _mm_floor_ps(a); }
+    static F neg(F a) { return _mm_xor_ps(a, _mm_set1_ps(-0.0f)); }
+    static F abs(F a) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), a); }
+    static M lt(F a, F b) { return _mm_cmplt_ps(a, b); }
+    static M le(F a, F b) { return _mm_cmple_ps(a, b); }
+    static M gt(F a, F b) { return _mm_cmpgt_ps(a, b); }
+    static M ge(F a, F b) { return _mm_cmpge_ps(a, b); }
+    static M mand(M a, M b) { return _mm_and_ps(a, b); }
+    static M mnot(M a) { return _mm_xor_ps(a, _mm_castsi128_ps(_mm_set1_epi32(-1))); }
+    static bool any(M m) { return _mm_movemask_ps(m) != 0; }
+    static F select(M m, F a, F b) { return _mm_blendv_ps(b, a, m); }
+    static I to_int(F a) { return _mm_cvttps_epi32(a); }
+    static I imul_add(I a, int s, I b) { return _mm_add_epi32(_mm_mullo_epi32(a, _mm_set1_epi32(s)), b); }
+    static I iload(const int* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
+    // No gather instruction before AVX2: lane by lane, only where the mask is set.
+    static F gather(const float* base, I idx, M m, F fallback) {
+        alignas(16) int i[4];
+        alignas(16) float r[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(i), idx);
+        _mm_store_ps(r, fallback);
+        const int bits = _mm_movemask_ps(m);
+        for (int l = 0; l < 4; ++l)
+            if (bits & (1 << l)) r[l] = base[i[l]];
+        return _mm_load_ps(r);
+    }
+};
+#elif defined(SSAO_ISA_AVX2)
+struct Lanes {
+    static constexpr int kWidth = 8;
+    using F = __m256;
+    using I = __m256i;
+    using M = __m256;
+    static F set1(float v) { return _mm256_set1_ps(v); }
+    static F zero() { return _mm256_setzero_ps(); }
+    static F load(const float* p) { return _mm256_loadu_ps(p); }
+    static void store(float* p, F v) { _mm256_storeu_ps(p, v); }
+    static F iota() { return _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7); }
+    static F add(F a, F b) { return _mm256_add_ps(a, b); }
+    static F sub(F a, F b) { return _mm256_sub_ps(a, b); }
+    static F mul(F a, F b) { return _mm256_mul_ps(a, b); }
+    static F div(F a, F b) { return _mm256_div_ps(a, b); }
+    static F sqrt(F a) { return _mm256_sqrt_ps(a); }
+    static F floor(F a) { return _mm256_floor_ps(a); }
+    static F neg(F a) { return _mm256_xor_ps(a, _mm256_set1_ps(-0.0f)); }
+    static F abs(F a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
+    static M lt(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+    static M le(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
+    static M gt(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+    static M ge(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
+    static M mand(M a, M b) { return _mm256_and_ps(a, b); }
+    static M mnot(M a) { return _mm256_xor_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(-1))); }
+    static bool any(M m) { return _mm256_movemask_ps(m) != 0; }
+    static F select(M m, F a, F b) { return _mm256_blendv_ps(b, a, m); }
+    static I to_int(F a) { return _mm256_cvttps_epi32(a); }
+    static I imul_add(I a, int s, I b) {
+        return _mm256_add_epi32(_mm256_mullo_epi32(a, _mm256_set1_epi32(s)), b);
+    }
+    static I iload(const int* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
+    static F gather(const float* base, I idx, M m, F fallback) {
+        return _mm256_mask_i32gather_ps(fallback, base, idx, m, 4);
+    }
+};
+#elif defined(SSAO_ISA_AVX512)
+struct Lanes {
+    static constexpr int kWidth = 16;
+    using F = __m512;
+    using I = __m512i;
+    using M = __mmask16;
+    static F set1(float v) { return _mm512_set1_ps(v); }
+    static F zero() { return _mm512_setzero_ps(); }
+    static F load(const float* p) { return _mm512_loadu_ps(p); }
+    static void store(float* p, F v) { _mm512_storeu_ps(p, v); }
+    static F iota() { return _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15); }
+    static F add(F a, F b) { return _mm512_add_ps(a, b); }
+    static F sub(F a, F b) { return _mm512_sub_ps(a, b); }
+    static F mul(F a, F b) { return _mm512_mul_ps(a, b); }
+    static F div(F a, F b) { return _mm512_div_ps(a, b); }
+    static F sqrt(F a) { return _mm512_sqrt_ps(a); }
+    static F floor(F a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+    static F neg(F a) {
+        return _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(a), _mm512_set1_epi32(int(0x80000000u))));
+    }
+    static F abs(F a) {
+        return _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(a), _mm512_set1_epi32(0x7fffffff)));
+    }
+    static M lt(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+    static M le(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
+    static M gt(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+    static M ge(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+    static M mand(M a, M b) { return M(a & b); }
+    static M mnot(M a) { return M(~a); }
+    static bool any(M m) { return m != 0; }
+    static F select(M m, F a, F b) { return _mm512_mask_blend_ps(m, b, a); }
+    static I to_int(F a) { return _mm512_cvttps_epi32(a); }
+    static I imul_add(I a, int s, I b) {
+        return _mm512_add_epi32(_mm512_mullo_epi32(a, _mm512_set1_epi32(s)), b);
+    }
+    static I iload(const int* p) { return _mm512_loadu_si512(p); }
+    static F gather(const float* base, I idx, M m, F fallback) {
+        return _mm512_mask_i32gather_ps(fallback, m, idx, base, 4);
+    }
+};
+#else
+#error "define one of SSAO_ISA_SSE41, SSAO_ISA_AVX2, SSAO_ISA_AVX512"
+#endif
+
+} // namespace
+} // namespace ssao::detail

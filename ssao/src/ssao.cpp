@@ -1,0 +1,177 @@
+#include "ssao/ao/ssao.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "kernel_abi.h"
+#include "ssao/ao/sampling.h"
+#include "ssao/raster/parallel.h"
+
+namespace ssao {
+
+namespace {
+constexpr int kRowGrain = 4;
+
+struct Kernels {
+    detail::AoRowsFn ao;
+    detail::BlurRowsFn blur_h, blur_v;
+};
+
+Kernels kernels_for(KernelPath path) {
+    switch (resolve_kernel_path(path)) {
+    case KernelPath::sse: return {detail::ao_rows_sse41, detail::blur_h_sse41, detail::blur_v_sse41};
+    case KernelPath::avx2: return {detail::ao_rows_avx2, detail::blur_h_avx2, detail::blur_v_avx2};
+    case KernelPath::avx512:
+        return {detail::ao_rows_avx512, detail::blur_h_avx512, detail::blur_v_avx512};
+    default: return {detail::ao_rows_scalar, detail::blur_h_scalar, detail::blur_v_scalar};
+    }
+}
+
+void check_gbuffer(const GBuffer& g, const char* who) {
+    const int w = g.depth.width(), h = g.depth.height();
+    if (w < 1 || h < 1) throw Error(std::string(who) + ": empty G-buffer");
+    for (const FloatPlane* p : {&g.nx, &g.ny, &g.nz})
+        if (p->width() != w || p->height() != h)
+            throw Error(std::string(who) + ": normal planes do not match the depth plane's size");
+}
+} // namespace
+
+Projection make_projection(const glm::mat4& m) {
+    const bool perspective = m[0][1] == 0 && m[0][2] == 0 && m[0][3] == 0 && m[1][0] == 0 &&
+                             m[1][2] == 0 && m[1][3] == 0 && m[2][0] == 0 && m[2][1] == 0 &&
+                             m[2][3] == -1.0f && m[3][0] == 0 && m[3][1] == 0 && m[3][3] == 0;
+    if (!perspective || !(m[0][0] != 0) || !(m[1][1] != 0) || !(m[3][2] != 0) ||
+        !std::isfinite(m[0][0]) || !std::isfinite(m[1][1]) || !std::isfinite(m[2][2]) ||
+        !std::isfinite(m[3][2]))
+        throw Error("SSAO needs a symmetric GL perspective projection (glm::perspective form)");
+    Projection p;
+    p.p00 = m[0][0];
+    p.p11 = m[1][1];
+    p.p22 = m[2][2];
+    p.p32 = m[3][2];
+    p.inv_p00 = 1.0f / p.p00;
+    p.inv_p11 = 1.0f / p.p11;
+    p.inv_p32 = 1.0f / p.p32;
+    p.p22_over_p32 = p.p22 / p.p32;
+    return p;
+}
+
+bool kernel_path_supported(KernelPath path) {
+    switch (path) {
+    case KernelPath::automatic:
+    case KernelPath::scalar: return true;
+    case KernelPath::sse: return __builtin_cpu_supports("sse4.1");
+    case KernelPath::avx2: return __builtin_cpu_supports("avx2");
+    case KernelPath::avx512: return __builtin_cpu_supports("avx512f");
+    }
+    return false;
+}
+
+KernelPath resolve_kernel_path(KernelPath requested) {
+    if (requested == KernelPath::automatic) {
+        for (KernelPath p : {KernelPath::avx512, KernelPath::avx2, KernelPath::sse})
+            if (kernel_path_supported(p)) return p;
+        return KernelPath::scalar;
+    }
+    if (!kernel_path_supported(requested))
+        throw Error(std::string("kernel path '") + to_string(requested) + "' is not supported by this CPU");
+    return requested;
+}
+
+FloatPlane compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& params,
+                      KernelPath path, int threads) {
+    validate(params);
+    check_gbuffer(g, "compute_ao");
+    const Kernels k = kernels_for(path);
+    const std::vector<glm::vec3> kernel = make_sample_kernel(params.samples, params.hemisphere, params.seed);
+    const std::vector<glm::vec3> noise = make_noise_texture(params.noise_size, params.hemisphere, params.seed);
+    std::vector<float> kx, ky, kz, rx, ry, rz;
+    for (const glm::vec3& v : kernel) kx.push_back(v.x), ky.push_back(v.y), kz.push_back(v.z);
+    for (const glm::vec3& v : noise) rx.push_back(v.x), ry.push_back(v.y), rz.push_back(v.z);
+
+    FloatPlane out(g.width(), g.height(), 1.0f);
+    detail::AoJob j;
+    j.depth = g.depth.data();
+    j.nx = g.nx.data();
+    j.ny = g.ny.data();
+    j.nz = g.nz.data();
+    j.stride = g.depth.stride();
+    j.width = g.width();
+    j.height = g.height();
+    j.out = out.data();
+    j.kx = kx.data();
+    j.ky = ky.data();
+    j.kz = kz.data();
+    j.samples = params.samples;
+    j.rx = rx.data();
+    j.ry = ry.data();
+    j.rz = rz.data();
+    j.noise_size = params.noise_size;
+    j.hemisphere = params.hemisphere;
+    j.p00 = proj.p00;
+    j.p11 = proj.p11;
+    j.inv_p00 = proj.inv_p00;
+    j.inv_p11 = proj.inv_p11;
+    j.inv_p32 = proj.inv_p32;
+    j.p22_over_p32 = proj.p22_over_p32;
+    j.radius = params.radius;
+    j.inv_radius = 1.0f / params.radius;
+    j.bias_eye = params.bias * params.radius;
+    j.falloff_power = params.falloff_power;
+    parallel_chunks(threads, j.height, kRowGrain, [&](int y0, int y1) { k.ao(j, y0, y1); });
+    return out;
+}
+
+FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
+                   const SsaoParams& params, KernelPath path, int threads) {
+    validate(params);
+    check_gbuffer(g, "blur_ao");
+    if (ao.width() != g.width() || ao.height() != g.height())
+        throw Error("blur_ao: AO and G-buffer sizes differ");
+    const int W = g.width(), H = g.height();
+    FloatPlane out(W, H, 1.0f);
+    if (params.blur == BlurMode::none) {
+        for (int y = 0; y < H; ++y) std::copy(ao.row(y), ao.row(y) + W, out.row(y));
+        return out;
+    }
+    const Kernels k = kernels_for(path);
+    const int size = params.blur_size > 0 ? params.blur_size : params.noise_size;
+    // Even sizes take one more tap on the negative side: offsets -2..1 for the 4x4 noise tile.
+    const int lo = -(size / 2), hi = lo + size - 1;
+
+    // Eye distance -z_eye for the depth test of the depth-aware blur; +inf marks background.
+    FloatPlane eye_distance(W, H, __builtin_inff());
+    const bool depth_aware = params.blur == BlurMode::depth;
+    if (depth_aware) {
+        parallel_chunks(threads, H, 16, [&](int y0, int y1) {
+            for (int y = y0; y < y1; ++y) {
+                const float* d = g.depth.row(y);
+                float* e = eye_distance.row(y);
+                for (int x = 0; x < W; ++x)
+                    if (d[x] < 1.0f)
+                        e[x] = 1.0f / ((d[x] * 2.0f - 1.0f) * proj.inv_p32 + proj.p22_over_p32);
+            }
+        });
+    }
+    FloatPlane tmp(W, H, 1.0f);
+    detail::BlurJob j;
+    j.in = ao.data();
+    j.out = tmp.data();
+    j.depth = eye_distance.data();
+    j.stride = ao.stride();
+    j.width = W;
+    j.height = H;
+    j.lo = lo;
+    j.hi = hi;
+    j.depth_aware = depth_aware;
+    j.tolerance = params.blur_depth_tolerance;
+    parallel_chunks(threads, H, kRowGrain * 4, [&](int y0, int y1) { k.blur_h(j, y0, y1); });
+    j.in = tmp.data();
+    j.out = out.data();
+    parallel_chunks(threads, H, kRowGrain * 4, [&](int y0, int y1) { k.blur_v(j, y0, y1); });
+    return out;
+}
+
+} // namespace ssao

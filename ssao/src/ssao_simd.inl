@@ -1,0 +1,232 @@
+// The SIMD twin of ssao_reference.cpp, written once against `Lanes` (simd.h) and included by one
+// translation unit per ISA. Each block mirrors the reference line for line, in the same order of
+// operations, so all paths give the same bits. Lanes past the image width compute junk into the
+// row padding (rows are padded to 16 floats), which nothing reads.
+//
+// Several pixel groups are interleaved in the sample loop: the gathers miss the caches and the
+// arithmetic is a dependency chain, so independent groups keep the core busy while one waits.
+#include "kernel_abi.h"
+#include "simd.h"
+
+namespace ssao::detail {
+namespace {
+
+using L = Lanes;
+using F = L::F;
+using M = L::M;
+
+struct V3 {
+    F x, y, z;
+};
+inline F dot3(const V3& a, const V3& b) {
+    return L::add(L::add(L::mul(a.x, b.x), L::mul(a.y, b.y)), L::mul(a.z, b.z));
+}
+inline V3 cross3(const V3& a, const V3& b) {
+    return {L::sub(L::mul(a.y, b.z), L::mul(a.z, b.y)), L::sub(L::mul(a.z, b.x), L::mul(a.x, b.z)),
+            L::sub(L::mul(a.x, b.y), L::mul(a.y, b.x))};
+}
+inline V3 scale3(const V3& v, F s) { return {L::mul(v.x, s), L::mul(v.y, s), L::mul(v.z, s)}; }
+inline V3 sub3(const V3& a, const V3& b) { return {L::sub(a.x, b.x), L::sub(a.y, b.y), L::sub(a.z, b.z)}; }
+inline V3 select3(M m, const V3& a, const V3& b) {
+    return {L::select(m, a.x, b.x), L::select(m, a.y, b.y), L::select(m, a.z, b.z)};
+}
+
+inline V3 reconstruct_eye_position(const AoJob& j, F ndc_x, F ndc_y, F ndc_z) {
+    const F inv_w = L::div(L::set1(1.0f), L::add(L::mul(ndc_z, L::set1(j.inv_p32)), L::set1(j.p22_over_p32)));
+    return {L::mul(L::mul(ndc_x, L::set1(j.inv_p00)), inv_w),
+            L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), inv_w), L::neg(inv_w)};
+}
+
+inline F occlusion_falloff(const AoJob& j, F distance) {
+    const F t = L::mul(distance, L::set1(j.inv_radius));
+    const F base = L::sub(L::set1(1.0f), t);
+    F w = L::set1(1.0f);
+    for (int i = 0; i < j.falloff_power; ++i) w = L::mul(w, base);
+    return L::select(L::lt(t, L::set1(1.0f)), w, L::zero());
+}
+
+// The per-group state that lives across the sample loop.
+struct PixelGroup {
+    M foreground;
+    V3 p, n, t, b, rvec;
+    F occlusion;
+};
+
+inline PixelGroup begin_group(const AoJob& j, int x0, int y) {
+    PixelGroup g;
+    const size_t row = size_t(y) * j.stride;
+    const F depth = L::load(j.depth + row + size_t(x0));
+    g.foreground = L::lt(depth, L::set1(1.0f));
+
+    const F x = L::add(L::set1(float(x0)), L::iota());
+    const F u = L::div(L::add(x, L::set1(0.5f)), L::set1(float(j.width)));
+    const F v = L::div(L::add(L::set1(float(y)), L::set1(0.5f)), L::set1(float(j.height)));
+    const F two = L::set1(2.0f), one = L::set1(1.0f);
+    g.p = reconstruct_eye_position(j, L::sub(L::mul(u, two), one), L::sub(L::mul(v, two), one),
+                                   L::sub(L::mul(depth, two), one));
+
+    alignas(64) float rx[L::kWidth], ry[L::kWidth], rz[L::kWidth];
+    const int noise_row = (y % j.noise_size) * j.noise_size;
+    for (int l = 0; l < L::kWidth; ++l) {
+        const int at = noise_row + (x0 + l) % j.noise_size;
+        rx[l] = j.rx[at];
+        ry[l] = j.ry[at];
+        rz[l] = j.rz[at];
+    }
+    g.rvec = {L::load(rx), L::load(ry), L::load(rz)};
+
+    if (j.hemisphere) {
+        V3 n = {L::load(j.nx + row + size_t(x0)), L::load(j.ny + row + size_t(x0)),
+                L::load(j.nz + row + size_t(x0))};
+        const M away = L::gt(dot3(n, g.p), L::zero());
+        n = select3(away, V3{L::neg(n.x), L::neg(n.y), L::neg(n.z)}, n);
+        V3 t = sub3(g.rvec, scale3(n, dot3(g.rvec, n)));
+        F t2 = dot3(t, t);
+        const M parallel = L::mnot(L::gt(t2, L::set1(1e-6f)));
+        if (L::any(parallel)) {
+            const M use_xy = L::gt(L::abs(n.x), L::set1(0.5f));
+            const V3 alt = select3(use_xy, V3{L::neg(n.y), n.x, L::zero()},
+                                   V3{L::zero(), L::neg(n.z), n.y});
+            t = select3(parallel, alt, t);
+            t2 = L::select(parallel, dot3(alt, alt), t2);
+        }
+        g.t = scale3(t, L::div(L::set1(1.0f), L::sqrt(t2)));
+        g.n = n;
+        g.b = cross3(n, g.t);
+    }
+    g.occlusion = L::zero();
+    return g;
+}
+
+inline void add_sample(const AoJob& j, PixelGroup& g, int i) {
+    const F kx = L::set1(j.kx[i]), ky = L::set1(j.ky[i]), kz = L::set1(j.kz[i]);
+    V3 dir;
+    if (j.hemisphere) {
+        dir = {L::add(L::add(L::mul(g.t.x, kx), L::mul(g.b.x, ky)), L::mul(g.n.x, kz)),
+               L::add(L::add(L::mul(g.t.y, kx), L::mul(g.b.y, ky)), L::mul(g.n.y, kz)),
+               L::add(L::add(L::mul(g.t.z, kx), L::mul(g.b.z, ky)), L::mul(g.n.z, kz))};
+    } else {
+        const F d2 = L::mul(L::set1(2.0f), dot3(V3{kx, ky, kz}, g.rvec));
+        dir = sub3(V3{kx, ky, kz}, scale3(g.rvec, d2));
+    }
+    const F radius = L::set1(j.radius);
+    const V3 s = {L::add(g.p.x, L::mul(dir.x, radius)), L::add(g.p.y, L::mul(dir.y, radius)),
+                  L::add(g.p.z, L::mul(dir.z, radius))};
+
+    const F clip_w = L::neg(s.z);
+    M valid = L::mand(g.foreground, L::gt(clip_w, L::zero()));
+    const F inv_clip_w = L::div(L::set1(1.0f), clip_w);
+    const F sx = L::mul(L::mul(L::set1(j.p00), s.x), inv_clip_w);
+    const F sy = L::mul(L::mul(L::set1(j.p11), s.y), inv_clip_w);
+    const F half = L::set1(0.5f);
+    const F w = L::set1(float(j.width)), h = L::set1(float(j.height));
+    const F tex_x = L::floor(L::mul(L::add(L::mul(sx, half), half), w));
+    const F tex_y = L::floor(L::mul(L::add(L::mul(sy, half), half), h));
+    valid = L::mand(valid, L::mand(L::mand(L::ge(tex_x, L::zero()), L::lt(tex_x, w)),
+                                   L::mand(L::ge(tex_y, L::zero()), L::lt(tex_y, h))));
+    if (!L::any(valid)) return;
+    // Invalid lanes may hold huge or NaN coordinates: their index is never dereferenced.
+    const L::I index = L::imul_add(L::to_int(L::select(valid, tex_y, L::zero())), int(j.stride),
+                                   L::to_int(L::select(valid, tex_x, L::zero())));
+    const F occluder_depth = L::gather(j.depth, index, valid, L::set1(1.0f));
+
+    const V3 o = reconstruct_eye_position(j, sx, sy, L::sub(L::mul(occluder_depth, L::set1(2.0f)), L::set1(1.0f)));
+    const M occluded = L::ge(o.z, L::add(s.z, L::set1(j.bias_eye)));
+    const V3 d = sub3(o, g.p);
+    const F distance = L::sqrt(dot3(d, d));
+    const F weight = occlusion_falloff(j, distance);
+    g.occlusion = L::add(g.occlusion, L::select(L::mand(valid, occluded), weight, L::zero()));
+}
+
+constexpr int kGroups = 4; // interleaved pixel groups per step
+
+void ao_rows(const AoJob& j, int y0, int y1) {
+    const F one = L::set1(1.0f);
+    const F samples = L::set1(float(j.samples));
+    for (int y = y0; y < y1; ++y) {
+        float* out = j.out + size_t(y) * j.stride;
+        for (int x = 0; x < j.width; x += kGroups * L::kWidth) {
+            PixelGroup g[kGroups];
+            int groups = 0;
+            bool any_foreground = false;
+            for (; groups < kGroups && x + groups * L::kWidth < j.width; ++groups) {
+                g[groups] = begin_group(j, x + groups * L::kWidth, y);
+                any_foreground = any_foreground || L::any(g[groups].foreground);
+            }
+            if (any_foreground)
+                for (int i = 0; i < j.samples; ++i)
+                    for (int k = 0; k < groups; ++k) add_sample(j, g[k], i);
+            for (int k = 0; k < groups; ++k) {
+                const F ao = L::sub(one, L::div(g[k].occlusion, samples));
+                L::store(out + x + k * L::kWidth, L::select(g[k].foreground, ao, one));
+            }
+        }
+    }
+}
+
+inline F tap_weight(const BlurJob& j, F centre, F tap) {
+    if (!j.depth_aware) return L::set1(1.0f);
+    return L::select(L::le(L::abs(L::sub(tap, centre)), L::mul(L::set1(j.tolerance), centre)),
+                     L::set1(1.0f), L::zero());
+}
+
+inline F blur_finish(const BlurJob& j, F sum, F weight, F centre_depth, F centre_value) {
+    const F r = L::div(sum, j.depth_aware ? weight : L::set1(float(j.hi - j.lo + 1)));
+    if (!j.depth_aware) return r;
+    return L::select(L::lt(centre_depth, L::set1(__builtin_inff())), r, centre_value);
+}
+
+void blur_h(const BlurJob& j, int y0, int y1) {
+    alignas(64) float tv[L::kWidth], td[L::kWidth];
+    for (int y = y0; y < y1; ++y) {
+        const float* in = j.in + size_t(y) * j.stride;
+        const float* dz = j.depth + size_t(y) * j.stride;
+        float* out = j.out + size_t(y) * j.stride;
+        for (int x = 0; x < j.width; x += L::kWidth) {
+            const bool interior = x + j.lo >= 0 && x + L::kWidth - 1 + j.hi < j.width;
+            const F centre = L::load(dz + x);
+            F sum = L::zero(), weight = L::zero();
+            for (int o = j.lo; o <= j.hi; ++o) {
+                F value, depth;
+                if (interior) {
+                    value = L::load(in + x + o);
+                    depth = L::load(dz + x + o);
+                } else { // clamp to edge lane by lane, as the reference does
+                    for (int l = 0; l < L::kWidth; ++l) {
+                        const int xt = x + l + o < 0 ? 0 : x + l + o >= j.width ? j.width - 1 : x + l + o;
+                        tv[l] = in[xt];
+                        td[l] = dz[xt];
+                    }
+                    value = L::load(tv);
+                    depth = L::load(td);
+                }
+                const F w = tap_weight(j, centre, depth);
+                sum = L::add(sum, L::mul(w, value));
+                weight = L::add(weight, w);
+            }
+            L::store(out + x, blur_finish(j, sum, weight, centre, L::load(in + x)));
+        }
+    }
+}
+
+void blur_v(const BlurJob& j, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+        const float* dz = j.depth + size_t(y) * j.stride;
+        float* out = j.out + size_t(y) * j.stride;
+        for (int x = 0; x < j.width; x += L::kWidth) {
+            const F centre = L::load(dz + x);
+            F sum = L::zero(), weight = L::zero();
+            for (int o = j.lo; o <= j.hi; ++o) {
+                const int yt = y + o < 0 ? 0 : y + o >= j.height ? j.height - 1 : y + o;
+                const size_t at = size_t(yt) * j.stride + size_t(x);
+                const F w = tap_weight(j, centre, L::load(j.depth + at));
+                sum = L::add(sum, L::mul(w, L::load(j.in + at)));
+                weight = L::add(weight, w);
+            }
+            L::store(out + x, blur_finish(j, sum, weight, centre, L::load(j.in + size_t(y) * j.stride + size_t(x))));
+        }
+    }
+}
+
+} // namespace
+} // namespace ssao::detail

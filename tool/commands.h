@@ -1,0 +1,6 @@
+#pragma once
+
+namespace ssao::cli {
+int render_command(int argc, char** argv); // argv[0] is "render"
+void render_usage();
+} // namespace ssao::cli

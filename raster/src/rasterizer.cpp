@@ -259,9 +259,9 @@ void setup_triangles(const Setup& s, const Mesh& mesh, const std::vector<glm::ve
     }
 }
 
-// Scan-converts one triangle inside one tile: depth test LESS against the tile's pixels.
-void raster_in_tile(const RasterTriangle& t, uint32_t record, int tx0, int ty0, int tx1, int ty1,
-                    FloatPlane& depth, Plane<uint32_t>& records) {
+// Scan-converts one triangle inside one tile, calling fragment(x, y, z) for each covered pixel.
+template <class Fragment>
+void raster_in_tile(const RasterTriangle& t, int tx0, int ty0, int tx1, int ty1, Fragment&& fragment) {
     const int x0 = std::max(t.bx0, tx0), x1 = std::min(t.bx1, tx1);
     const int y0 = std::max(t.by0, ty0), y1 = std::min(t.by1, ty1);
     if (x0 > x1 || y0 > y1) return;
@@ -278,18 +278,13 @@ void raster_in_tile(const RasterTriangle& t, uint32_t record, int tx0, int ty0, 
     const double dz1 = t.z[1] - t.z[0], dz2 = t.z[2] - t.z[0];
     for (int y = y0; y <= y1; ++y) {
         int64_t e0 = row_e[0], e1 = row_e[1], e2 = row_e[2];
-        float* drow = depth.row(y);
-        uint32_t* rrow = records.row(y);
         for (int x = x0; x <= x1; ++x) {
             if ((e0 | e1 | e2) >= 0) {
                 // Barycentrics from the unbiased edge values: z is affine in window space.
                 const double l1 = double(e1 + t.bias[1]) * t.inv_area2;
                 const double l2 = double(e2 + t.bias[2]) * t.inv_area2;
-                const float z = float(t.z[0] + l1 * dz1 + l2 * dz2);
-                if (z < drow[x]) {
-                    drow[x] = z;
-                    rrow[x] = record;
-                }
+                // Clamped to [0, 1] as GL does after clipping (rounding can leave -0.0 or -1e-17).
+                fragment(x, y, float(std::max(0.0, t.z[0] + l1 * dz1 + l2 * dz2)));
             }
             e0 += step_x[0];
             e1 += step_x[1];
@@ -320,10 +315,16 @@ glm::vec3 resolve_normal(const RasterTriangle& t, int x, int y) {
     return n * (1.0f / std::sqrt(len2));
 }
 
-} // namespace
 
-GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
-                  const RasterParams& params, RasterStats* stats) {
+// Vertex stage, triangle set-up and binning: everything before scan conversion.
+struct Binned {
+    std::vector<RasterTriangle> tris;
+    std::vector<uint32_t> tile_start, bins;
+    int tiles_x = 0, ntiles = 0;
+};
+
+Binned setup_and_bin(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
+                     const RasterParams& params, RasterStats& st) {
     const int W = params.width, H = params.height;
     if (W < 1 || H < 1 || W > kMaxViewport || H > kMaxViewport)
         throw Error("rasterize: viewport " + std::to_string(W) + "x" + std::to_string(H) +
@@ -339,10 +340,11 @@ GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& proj
             throw Error("rasterize: triangle " + std::to_string(i / 3) + " uses vertex " +
                         std::to_string(mesh.indices[i]) + " of " +
                         std::to_string(mesh.positions.size()));
+    if (size_t(W) * size_t(H) > (size_t(1) << 28))
+        throw Error("rasterize: viewport " + std::to_string(W) + "x" + std::to_string(H) +
+                    " exceeds 2^28 pixels");
     const int threads = std::max(1, params.threads);
-    RasterStats st;
     st.triangles_in = mesh.triangle_count();
-    double t0 = now_ms();
 
     // Vertex stage.
     const size_t nv = mesh.positions.size();
@@ -380,7 +382,8 @@ GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& proj
                             chunk_counts[c]);
         }
     });
-    std::vector<RasterTriangle> tris;
+    Binned out;
+    std::vector<RasterTriangle>& tris = out.tris;
     {
         size_t total = 0;
         for (auto& c : chunk_out) total += c.size();
@@ -399,13 +402,17 @@ GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& proj
     // Binning: a counting sort of (tile, triangle) pairs, triangles in submission order per tile.
     const int tiles_x = (W + kTileSize - 1) / kTileSize, tiles_y = (H + kTileSize - 1) / kTileSize;
     const int ntiles = tiles_x * tiles_y;
-    std::vector<uint32_t> tile_start(size_t(ntiles) + 1, 0);
+    out.tiles_x = tiles_x;
+    out.ntiles = ntiles;
+    std::vector<uint32_t>& tile_start = out.tile_start;
+    tile_start.assign(size_t(ntiles) + 1, 0);
     for (const RasterTriangle& t : tris)
         for (int ty = t.by0 / kTileSize; ty <= t.by1 / kTileSize; ++ty)
             for (int tx = t.bx0 / kTileSize; tx <= t.bx1 / kTileSize; ++tx)
                 ++tile_start[size_t(ty) * tiles_x + tx + 1];
     for (int i = 0; i < ntiles; ++i) tile_start[i + 1] += tile_start[i];
-    std::vector<uint32_t> bins(tile_start[ntiles]);
+    std::vector<uint32_t>& bins = out.bins;
+    bins.resize(tile_start[ntiles]);
     {
         std::vector<uint32_t> cursor(tile_start.begin(), tile_start.end() - 1);
         for (uint32_t r = 0; r < tris.size(); ++r) {
@@ -415,21 +422,48 @@ GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& proj
                     bins[cursor[size_t(ty) * tiles_x + tx]++] = r;
         }
     }
-    double t1 = now_ms();
+    return out;
+}
+
+// Each tile is one task; its triangles are visited in submission order.
+template <class PerTriangle>
+void for_each_tile(int threads, int W, int H, const Binned& b, PerTriangle&& per_triangle) {
+    parallel_chunks(threads, b.ntiles, 1, [&](int begin, int end) {
+        for (int tile = begin; tile < end; ++tile) {
+            const int tx0 = (tile % b.tiles_x) * kTileSize, ty0 = (tile / b.tiles_x) * kTileSize;
+            const int tx1 = std::min(W, tx0 + kTileSize) - 1, ty1 = std::min(H, ty0 + kTileSize) - 1;
+            for (uint32_t k = b.tile_start[tile]; k < b.tile_start[tile + 1]; ++k)
+                per_triangle(b.tris[b.bins[k]], b.bins[k], tx0, ty0, tx1, ty1);
+        }
+    });
+}
+
+} // namespace
+
+GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
+                  const RasterParams& params, RasterStats* stats) {
+    RasterStats st;
+    const double t0 = now_ms();
+    const Binned binned = setup_and_bin(mesh, view, projection, params, st);
+    const std::vector<RasterTriangle>& tris = binned.tris;
+    const int W = params.width, H = params.height, threads = std::max(1, params.threads);
+    const double t1 = now_ms();
     st.setup_ms = t1 - t0;
 
     GBuffer g;
     g.depth = FloatPlane(W, H, 1.0f);
     Plane<uint32_t> records(W, H, kNoRecord);
-    parallel_chunks(threads, ntiles, 1, [&](int b, int e) {
-        for (int tile = b; tile < e; ++tile) {
-            const int tx0 = (tile % tiles_x) * kTileSize, ty0 = (tile / tiles_x) * kTileSize;
-            const int tx1 = std::min(W, tx0 + kTileSize) - 1, ty1 = std::min(H, ty0 + kTileSize) - 1;
-            for (uint32_t k = tile_start[tile]; k < tile_start[tile + 1]; ++k)
-                raster_in_tile(tris[bins[k]], bins[k], tx0, ty0, tx1, ty1, g.depth, records);
-        }
-    });
-    double t2 = now_ms();
+    for_each_tile(threads, W, H, binned,
+                  [&](const RasterTriangle& t, uint32_t record, int tx0, int ty0, int tx1, int ty1) {
+                      raster_in_tile(t, tx0, ty0, tx1, ty1, [&](int x, int y, float z) {
+                          float& d = g.depth.at(x, y);
+                          if (z < d) { // depth test LESS: the first of equal depths wins
+                              d = z;
+                              records.at(x, y) = record;
+                          }
+                      });
+                  });
+    const double t2 = now_ms();
     st.raster_ms = t2 - t1;
 
     // Resolve: normals once per visible pixel (a visibility buffer, so overdraw costs no normals).
@@ -456,6 +490,20 @@ GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& proj
     st.resolve_ms = now_ms() - t2;
     if (stats) *stats = st;
     return g;
+}
+
+Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
+                               const RasterParams& params, RasterStats* stats) {
+    RasterStats st;
+    const Binned binned = setup_and_bin(mesh, view, projection, params, st);
+    Plane<uint32_t> count(params.width, params.height, 0u);
+    for_each_tile(std::max(1, params.threads), params.width, params.height, binned,
+                  [&](const RasterTriangle& t, uint32_t, int tx0, int ty0, int tx1, int ty1) {
+                      raster_in_tile(t, tx0, ty0, tx1, ty1,
+                                     [&](int x, int y, float z) { count.at(x, y) += z < 1.0f; });
+                  });
+    if (stats) *stats = st;
+    return count;
 }
 
 } // namespace ssao

@@ -43,4 +43,9 @@ struct RasterStats {
 GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                   const RasterParams& params, RasterStats* stats = nullptr);
 
+// Test hook: how many triangles cover each pixel centre, ignoring depth (the same set-up, clipping
+// and fill rule as rasterize). A closed mesh must give exactly 1 inside its silhouette.
+Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
+                               const RasterParams& params, RasterStats* stats = nullptr);
+
 } // namespace ssao

@@ -41,6 +41,7 @@ add_subdirectory(scenes)
 add_subdirectory(raster)
 add_subdirectory(ssao)
 add_subdirectory(tool)
+add_subdirectory(glsl_twin)
 
 if(SSAO_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,163 @@
+// The shaders alone, on our own G-buffer and AO: bit for bit what compute_ao and blur_ao give,
+// because llvmpipe's division and square root are IEEE and every float in the shaders is precise.
+// Plus the harness's own behaviour: renderer check, errors, odd sizes.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+
+#include "ssao/glsl_twin/compare.h"
+#include "twin_fixture.h"
+
+using namespace ssao;
+using namespace ssao::glsl;
+using namespace ssao::glsl::test;
+
+namespace {
+
+struct Case {
+    const char* name;
+    SsaoParams params;
+};
+
+SsaoParams with(int samples, float radius, bool hemisphere, int falloff, int noise, float bias) {
+    SsaoParams p;
+    p.samples = samples;
+    p.radius = radius;
+    p.hemisphere = hemisphere;
+    p.falloff_power = falloff;
+    p.noise_size = noise;
+    p.bias = bias;
+    p.blur = BlurMode::none;
+    return p;
+}
+
+} // namespace
+
+TEST_CASE("glsl: the context is llvmpipe, headless", "[glsl]") {
+    const GlContext& c = context();
+    INFO("GL_RENDERER " << c.renderer() << ", GL_VERSION " << c.version());
+    CHECK(c.is_llvmpipe());
+    CHECK(c.renderer().rfind("llvmpipe", 0) == 0);
+    CHECK(c.max_size() >= 4096);
+}
+
+TEST_CASE("glsl: SSAO shader on our G-buffer is bit-identical to compute_ao", "[glsl]") {
+    const Scene teapot = load_scene(shared_view("teapot"));
+    const Scene cornell = load_scene(shared_view("CornellBox-Original"));
+    const float rt = default_radius(teapot.mesh), rc = default_radius(cornell.mesh);
+    // Every branch of the shader: hemisphere and sphere kernels, each falloff, noise tiles that do
+    // and do not divide the image, a radius so large that samples go behind the eye and off screen.
+    const Case cases[] = {
+        {"default", with(16, rt, true, 1, 4, 0.02f)},
+        {"one sample, binary", with(1, rt, true, 0, 1, 0.0f)},
+        {"sphere kernel, falloff 3", with(32, rt, false, 3, 5, 0.1f)},
+        {"64 samples, noise 7, falloff 8", with(64, 2.0f * rt, true, 8, 7, 0.5f)},
+        {"huge radius (behind the eye)", with(16, 8.0f, true, 1, 4, 0.02f)},
+        {"huge radius, sphere", with(24, 8.0f, false, 2, 3, 0.02f)},
+    };
+    for (const Scene* s : {&teapot, &cornell}) {
+        const Camera cam = sized(s->camera, 333, 201); // odd sizes: no power-of-two luck
+        const OurGBuffer ours = our_gbuffer(s->mesh, cam);
+        for (const Case& c : cases) {
+            SsaoParams p = c.params;
+            if (s == &cornell && p.radius == rt) p.radius = rc * (p.radius / rt);
+            const FloatPlane cpu = compute_ao(ours.g, ours.proj, p, KernelPath::scalar, 1);
+            const FloatPlane gl = renderer().compute_ao(ours.g, ours.proj, p);
+            const DiffStats d = diff_stats(cpu, gl);
+            INFO(s->name << ", " << c.name << ": " << d.nonzero << " px differ, max " << d.max);
+            CHECK(d.nonzero == 0);
+        }
+    }
+}
+
+TEST_CASE("glsl: blur shaders on our AO are bit-identical to blur_ao", "[glsl]") {
+    const Scene s = load_scene(shared_view("CornellBox-Original"));
+    const Camera cam = sized(s.camera, 317, 179);
+    const OurGBuffer ours = our_gbuffer(s.mesh, cam);
+    SsaoParams p;
+    p.radius = default_radius(s.mesh);
+    const FloatPlane raw = compute_ao(ours.g, ours.proj, p, KernelPath::automatic, 2);
+    struct Blur {
+        BlurMode mode;
+        int size, noise;
+        float tolerance;
+    };
+    // Odd and even footprints (even ones take one more tap on the negative side), one that is
+    // wider than the image's border region, the default (size 0 = noise size), and tolerances that
+    // mix almost nothing and almost everything.
+    const Blur blurs[] = {{BlurMode::box, 0, 4, 0.05f},    {BlurMode::box, 1, 4, 0.05f},
+                          {BlurMode::box, 2, 4, 0.05f},    {BlurMode::box, 5, 4, 0.05f},
+                          {BlurMode::box, 64, 4, 0.05f},   {BlurMode::depth, 0, 4, 0.05f},
+                          {BlurMode::depth, 3, 4, 1e-4f},  {BlurMode::depth, 8, 4, 0.5f},
+                          {BlurMode::depth, 0, 7, 100.0f}, {BlurMode::none, 0, 4, 0.05f}};
+    for (const Blur& b : blurs) {
+        p.blur = b.mode;
+        p.blur_size = b.size;
+        p.noise_size = b.noise;
+        p.blur_depth_tolerance = b.tolerance;
+        const FloatPlane cpu = blur_ao(raw, ours.g, ours.proj, p, KernelPath::scalar, 1);
+        const FloatPlane gl = renderer().blur_ao(raw, ours.g, ours.proj, p);
+        const DiffStats d = diff_stats(cpu, gl);
+        INFO(to_string(b.mode) << " size " << b.size << " noise " << b.noise << " tolerance "
+                               << b.tolerance << ": " << d.nonzero << " px differ, max " << d.max);
+        CHECK(d.nonzero == 0);
+    }
+}
+
+TEST_CASE("glsl: tiny and odd image sizes render and match", "[glsl]") {
+    const Scene s = load_scene(shared_view("teapot"));
+    SsaoParams p;
+    p.radius = default_radius(s.mesh);
+    renderer().set_mesh(s.mesh);
+    for (const auto& wh : {std::make_pair(1, 1), std::make_pair(1, 9), std::make_pair(7, 3),
+                           std::make_pair(65, 33)}) {
+        const Camera cam = sized(s.camera, wh.first, wh.second);
+        const GlFrame f = renderer().render(cam, p);
+        REQUIRE(f.gbuffer.width() == wh.first);
+        REQUIRE(f.ao.height() == wh.second);
+        const OurGBuffer ours = our_gbuffer(s.mesh, cam);
+        const FloatPlane cpu = compute_ao(ours.g, ours.proj, p, KernelPath::automatic, 1);
+        CHECK(diff_stats(cpu, renderer().compute_ao(ours.g, ours.proj, p)).nonzero == 0);
+    }
+}
+
+TEST_CASE("glsl: bad input is a clear error", "[glsl]") {
+    GlRenderer& r = renderer();
+    Mesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    m.indices = {0, 1};
+    CHECK_THROWS_WITH(r.set_mesh(m), Catch::Contains("not a multiple of 3"));
+    m.indices = {0, 1, 3};
+    CHECK_THROWS_WITH(r.set_mesh(m), Catch::Contains("uses vertex 3 of 3"));
+    m.indices = {0, 1, 2};
+    m.normals = {{0, 0, 1}};
+    CHECK_THROWS_WITH(r.set_mesh(m), Catch::Contains("1 normals for 3 positions"));
+    m.normals.clear();
+    REQUIRE_NOTHROW(r.set_mesh(m));
+
+    Camera cam;
+    SsaoParams p;
+    GlRenderer fresh(context());
+    CHECK_THROWS_WITH(fresh.render(cam, p), Catch::Contains("before set_mesh"));
+    cam.width = context().max_size() + 1;
+    CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("this GL's limit"));
+    cam.width = 64;
+    cam.fovy_deg = 0.0f;
+    CHECK_THROWS_AS(r.render(cam, p), Error);
+    cam.fovy_deg = 60.0f;
+    p.samples = 0;
+    CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("samples"));
+    p.samples = 16;
+
+    GBuffer g;
+    g.depth = FloatPlane(8, 8, 1.0f);
+    g.nx = FloatPlane(8, 8, 0.0f);
+    g.ny = FloatPlane(8, 8, 0.0f);
+    g.nz = FloatPlane(4, 8, 0.0f);
+    const Projection proj = make_projection(projection_matrix(cam));
+    CHECK_THROWS_WITH(r.compute_ao(g, proj, p), Catch::Contains("normal planes"));
+    g.nz = FloatPlane(8, 8, 0.0f);
+    CHECK_THROWS_WITH(r.blur_ao(FloatPlane(7, 8), g, proj, p), Catch::Contains("sizes differ"));
+    // Still usable after every refusal.
+    CHECK(r.compute_ao(g, proj, p).at(3, 3) == 1.0f); // background: AO 1
+}

@@ -1,0 +1,9 @@
+// The subcommands of ssao_gl; argv[0] is the subcommand's name.
+#pragma once
+
+namespace ssao::glsl::cli {
+int render_command(int argc, char** argv);
+int compare_command(int argc, char** argv);
+void render_usage();
+void compare_usage();
+} // namespace ssao::glsl::cli

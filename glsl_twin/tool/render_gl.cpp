@@ -1,0 +1,115 @@
+// `ssao_gl render`: one scene through the GLSL shaders, with the options of `ssao render`.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "gl_options.h"
+#include "image_io.h"
+#include "ssao/glsl_twin/gl_renderer.h"
+
+namespace ssao::glsl::cli {
+
+namespace {
+
+struct RenderOptions {
+    std::string file, out;
+    int repeat = 1;
+    bool any_renderer = false;
+    FrameOptions frame;
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+RenderOptions parse(int argc, char** argv) {
+    RenderOptions o;
+    ssao::cli::Args a(argc, argv, 1);
+    while (!a.done()) {
+        const std::string arg = a.next();
+        if (arg == "--help" || arg == "-h") {
+            render_usage();
+            std::exit(0);
+        } else if (parse_frame_option(a, arg, o.frame)) {
+        } else if (arg == "--out")
+            o.out = a.value(arg);
+        else if (arg == "--repeat")
+            o.repeat = ssao::cli::parse_int(arg, a.value(arg), 1, 100000);
+        else if (arg == "--any-renderer")
+            o.any_renderer = true;
+        else if (!arg.empty() && arg[0] == '-')
+            throw Error("render: unknown option " + arg);
+        else if (o.file.empty())
+            o.file = arg;
+        else
+            throw Error("render: more than one FILE given ('" + o.file + "', '" + arg + "')");
+    }
+    if (o.file.empty()) throw Error("render: no FILE given (try ssao_gl render --help)");
+    return o;
+}
+
+} // namespace
+
+void render_usage() {
+    std::printf(
+        "usage: ssao_gl render FILE [options]\n\n"
+        "Renders FILE (.view or .scene) with the shaders of ssao/glsl on llvmpipe and writes\n"
+        "PREFIX.gl.depth.exr, PREFIX.gl.normal.exr, PREFIX.gl.ao_raw.exr, PREFIX.gl.ao.exr and\n"
+        "PREFIX.gl.ao.png: the same frame as 'ssao render FILE' with the same options.\n\n");
+    print_frame_options();
+    std::printf(
+        "  --out PREFIX            output prefix (default: FILE's stem, in the current folder)\n"
+        "  --repeat K              render K times, print the median time of each pass\n"
+        "  --any-renderer          run on whatever GL the system gives (a real GPU: set\n"
+        "                          LIBGL_ALWAYS_SOFTWARE=0); without it, anything but\n"
+        "                          llvmpipe is refused\n");
+}
+
+int render_command(int argc, char** argv) {
+    const RenderOptions o = parse(argc, argv);
+    const Scene scene = load_scene(o.file);
+    const Camera camera = frame_camera(scene, o.frame);
+    const SsaoParams params = frame_params(scene, o.frame);
+    ContextOptions co;
+    co.require_llvmpipe = !o.any_renderer;
+    GlContext context(co);
+    std::printf("GL_RENDERER: %s (GL %s)\n", context.renderer().c_str(), context.version().c_str());
+    GlRenderer renderer(context);
+    renderer.set_mesh(scene.mesh);
+    std::vector<double> g, s, b, t;
+    GlFrame f;
+    for (int r = 0; r < o.repeat; ++r) {
+        f = renderer.render(camera, params);
+        g.push_back(f.ms.gbuffer_ms);
+        s.push_back(f.ms.ssao_ms);
+        b.push_back(f.ms.blur_ms);
+        t.push_back(f.ms.total());
+    }
+    const std::string prefix = (o.out.empty() ? scene.name : o.out) + ".gl";
+    const FloatPlane* depth[1] = {&f.gbuffer.depth};
+    const FloatPlane* normal[3] = {&f.gbuffer.nx, &f.gbuffer.ny, &f.gbuffer.nz};
+    const FloatPlane* ao_raw[1] = {&f.ao_raw};
+    const FloatPlane* ao[1] = {&f.ao};
+    io::write_exr(prefix + ".depth.exr", depth, 1);
+    io::write_exr(prefix + ".normal.exr", normal, 3);
+    io::write_exr(prefix + ".ao_raw.exr", ao_raw, 1);
+    io::write_exr(prefix + ".ao.exr", ao, 1);
+    io::write_png_grey(prefix + ".ao.png", f.ao);
+    std::printf("%s: %dx%d, %zu triangles, %d samples, radius %g, blur %s\n", o.file.c_str(),
+                camera.width, camera.height, scene.mesh.triangle_count(), params.samples,
+                params.radius, to_string(params.blur));
+    std::printf(
+        "median of %d (first run includes shader compilation): G-buffer %.2f ms, ssao %.2f ms, "
+        "blur %.2f ms, total %.2f ms\n",
+        o.repeat, median(g), median(s), median(b), median(t));
+    std::printf("wrote %s.{depth,normal,ao_raw,ao}.exr and %s.ao.png\n", prefix.c_str(),
+                prefix.c_str());
+    return 0;
+}
+
+} // namespace ssao::glsl::cli

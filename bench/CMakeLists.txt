@@ -5,6 +5,7 @@ foreach(b raster_bench ssao_bench)
   target_link_libraries(${b} PRIVATE ssao::ssao ssao::raster ssao::scenes ssao_build_flags)
   target_compile_definitions(${b} PRIVATE SSAO_SHARED_DIR="${SSAO_SHARED_DIR}")
 endforeach()
+add_subdirectory(report)
 
 # The race against llvmpipe (the GLSL twin's pipeline): only where the twin is built.
 if(TARGET ssao_glsl_twin)

@@ -27,13 +27,14 @@ inline double median(std::vector<double> v) {
 
 // ../shared/meshes beside the checkout, or $SSAO_SHARED_DIR/meshes.
 inline std::filesystem::path shared_meshes() {
-    if (const char* env = std::getenv("SSAO_SHARED_DIR")) return std::filesystem::path(env) / "meshes";
+    if (const char* env = std::getenv("SSAO_SHARED_DIR"))
+        return std::filesystem::path(env) / "meshes";
     return std::filesystem::path(SSAO_SHARED_DIR) / "meshes";
 }
 
 inline const std::vector<std::string>& shared_views() {
-    static const std::vector<std::string> v = {"sponza", "bun_zipper", "CornellBox-Original", "ogre",
-                                               "teapot"};
+    static const std::vector<std::string> v = {"sponza", "bun_zipper", "CornellBox-Original",
+                                               "ogre", "teapot"};
     return v;
 }
 

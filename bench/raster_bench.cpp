@@ -36,14 +36,16 @@ int main(int argc, char** argv) {
                 }
             const double m1 = bench::median(t1), m2 = bench::median(t2);
             const double tris = double(s.mesh.triangle_count());
-            std::printf("| %s | %dx%d | %zu | %.2f | %.2f | %.2fx | %.1f | %.1f |\n", name.c_str(), w,
-                        h, s.mesh.triangle_count(), m1, m2, m1 / m2, tris / m1 / 1e3, tris / m2 / 1e3);
+            std::printf("| %s | %dx%d | %zu | %.2f | %.2f | %.2fx | %.1f | %.1f |\n", name.c_str(),
+                        w, h, s.mesh.triangle_count(), m1, m2, m1 / m2, tris / m1 / 1e3,
+                        tris / m2 / 1e3);
             std::fflush(stdout);
         }
     }
     // Per pixel: depth 4 + normal 3 x 4 + primitive ID 4 bytes in the G-buffer, plus a 4-byte
     // record index while rasterizing (rows padded to 16 elements).
-    std::printf("\nG-buffer: 20 bytes per pixel (+4 transient); peak RSS of this process %.0f MiB\n",
-                bench::peak_rss_mib());
+    std::printf(
+        "\nG-buffer: 20 bytes per pixel (+4 transient); peak RSS of this process %.0f MiB\n",
+        bench::peak_rss_mib());
     return 0;
 }

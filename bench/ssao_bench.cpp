@@ -19,8 +19,9 @@ int main(int argc, char** argv) {
     for (KernelPath k : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
         if (kernel_path_supported(k)) paths.push_back(k);
 
-    std::printf("ns per pixel per sample (all pixels of the frame, background included), median of %d\n\n",
-                repeats);
+    std::printf(
+        "ns per pixel per sample (all pixels of the frame, background included), median of %d\n\n",
+        repeats);
     std::printf("| mesh | size | N |");
     for (KernelPath k : paths) std::printf(" %s 1T | %s 2T |", to_string(k), to_string(k));
     std::printf(" sse/scalar 1T | best 2T/1T |\n|---|---|---|");
@@ -67,8 +68,8 @@ int main(int argc, char** argv) {
             const FloatPlane ao = compute_ao(g, proj, p, KernelPath::automatic, 2);
             for (BlurMode b : {BlurMode::box, BlurMode::depth}) {
                 p.blur = b;
-                std::string row = "| " + name + " | " + std::to_string(w) + "x" + std::to_string(h) +
-                                  " | " + to_string(b) + " |";
+                std::string row = "| " + name + " | " + std::to_string(w) + "x" +
+                                  std::to_string(h) + " | " + to_string(b) + " |";
                 for (KernelPath k : paths)
                     for (int threads : {1, 2}) {
                         std::vector<double> v;

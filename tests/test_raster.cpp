@@ -42,10 +42,13 @@ Mesh window_grid(int n, double x0, double y0, double x1, double y1, double angle
         }
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
-            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, d = a + uint32_t(n + 1), e = d + 1;
+            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, d = a + uint32_t(n + 1),
+                           e = d + 1;
             // Alternate the diagonal so both orientations of shared edges occur.
-            if ((i + j) % 2) m.indices.insert(m.indices.end(), {a, b, e, a, e, d});
-            else m.indices.insert(m.indices.end(), {a, b, d, b, e, d});
+            if ((i + j) % 2)
+                m.indices.insert(m.indices.end(), {a, b, e, a, e, d});
+            else
+                m.indices.insert(m.indices.end(), {a, b, d, b, e, d});
         }
     return m;
 }
@@ -107,7 +110,8 @@ TEST_CASE("raster: a fan of slivers around a centre has no cracks and no double 
                 m.positions.push_back(at_window(cx + r * std::cos(a), cy + r * std::sin(a), W, H));
             }
             for (int k = 0; k < spokes; ++k)
-                m.indices.insert(m.indices.end(), {0u, uint32_t(1 + k), uint32_t(1 + (k + 1) % spokes)});
+                m.indices.insert(m.indices.end(),
+                                 {0u, uint32_t(1 + k), uint32_t(1 + (k + 1) % spokes)});
             const Plane<uint32_t> cover = count_coverage(m, I, I, viewport(W, H));
             size_t bad = 0, inside = 0;
             const double inner = r * std::cos(3.14159265358979323846 / spokes) - 1.0;
@@ -129,7 +133,8 @@ TEST_CASE("raster: a fan of slivers around a centre has no cracks and no double 
 
 TEST_CASE("raster: top-left rule on edges through pixel centres", "[raster]") {
     // A square whose edges pass exactly through pixel centres, split along its diagonal (which also
-    // passes through centres). With y up: the left and top edges are inclusive, right and bottom not.
+    // passes through centres). With y up: the left and top edges are inclusive, right and bottom
+    // not.
     const int W = 16, H = 16;
     const glm::mat4 I(1.0f);
     Mesh m;
@@ -156,8 +161,8 @@ TEST_CASE("raster: degenerate and non-finite triangles are dropped and counted",
     Mesh m;
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();
-    m.positions = {at_window(4, 4, W, H), at_window(28, 4, W, H), at_window(16, 28, W, H),
-                   glm::vec3(nan, 0, 0), glm::vec3(0, inf, 0), at_window(4, 4, W, H),
+    m.positions = {at_window(4, 4, W, H),   at_window(28, 4, W, H), at_window(16, 28, W, H),
+                   glm::vec3(nan, 0, 0),    glm::vec3(0, inf, 0),   at_window(4, 4, W, H),
                    at_window(16, 16, W, H), at_window(28, 28, W, H)};
     m.indices = {0, 1, 2,  // fine
                  0, 3, 1,  // NaN vertex
@@ -186,19 +191,18 @@ TEST_CASE("raster: degenerate and non-finite triangles are dropped and counted",
 
 namespace {
 
-// Expected GL window depth of the plane n.p = d seen through pixel (x, y), in double; NaN when the
-// pixel ray misses the plane in front of the near plane or beyond far.
-double plane_depth(const Camera& cam, const glm::dvec3& n_eye, double d_eye, int x, int y) {
-    const double t = 1.0 / std::tan(cam.fovy_deg * 3.14159265358979323846 / 360.0); // test only
-    const double aspect = double(cam.width) / cam.height;
+// Expected GL window depth of the plane n.p = d (eye space) seen through pixel (x, y), in double
+// from the float projection matrix actually used; NaN when the pixel ray misses the plane between
+// the near and far planes.
+double plane_depth(const Camera& cam, const glm::mat4& P, const glm::dvec3& n_eye, double d_eye,
+                   int x, int y) {
     const double ndc_x = (x + 0.5) / cam.width * 2 - 1, ndc_y = (y + 0.5) / cam.height * 2 - 1;
-    const glm::dvec3 dir(ndc_x * aspect / t, ndc_y / t, -1.0); // eye ray with z = -1
+    const glm::dvec3 dir(ndc_x / double(P[0][0]), ndc_y / double(P[1][1]), -1.0); // eye z = -1
     const double denom = glm::dot(n_eye, dir);
     if (denom == 0) return NAN;
     const double s = d_eye / denom; // point = s * dir, eye z = -s
     if (!(s >= cam.near && s <= cam.far)) return NAN;
-    const double f = cam.far, nr = cam.near, ze = -s;
-    const double zc = -(f + nr) / (f - nr) * ze - 2 * f * nr / (f - nr);
+    const double zc = double(P[2][2]) * -s + double(P[3][2]);
     return 0.5 * (zc / s) + 0.5;
 }
 
@@ -216,7 +220,7 @@ TEST_CASE("raster: depth of a tilted plane crossing the near plane matches the a
     cam.width = 160;
     cam.height = 120;
     Mesh floor;
-    floor.positions = {{-100, 0, -100}, {100, 0, -100}, {100, 0, 100}, {-100, 0, 100}};
+    floor.positions = {{-100, 0, -100}, {-100, 0, 100}, {100, 0, 100}, {100, 0, -100}}; // faces +y
     floor.indices = {0, 1, 2, 0, 2, 3};
     const glm::mat4 V = view_matrix(cam), P = projection_matrix(cam);
     RasterParams rp = viewport(cam.width, cam.height);
@@ -228,9 +232,10 @@ TEST_CASE("raster: depth of a tilted plane crossing the near plane matches the a
     const glm::dvec3 n_eye = glm::dvec3(Vd * glm::dvec4(0, 1, 0, 0));
     const double d_eye = glm::dot(n_eye, glm::dvec3(Vd * glm::dvec4(0, 0, 0, 1)));
     double max_err = 0;
+    glm::ivec2 worst(0);
     size_t covered = 0, mismatched = 0;
     auto expect_covered = [&](int x, int y) {
-        const double e = plane_depth(cam, n_eye, d_eye, x, y);
+        const double e = plane_depth(cam, P, n_eye, d_eye, x, y);
         return !std::isnan(e) && e < 1.0;
     };
     for (int y = 0; y < cam.height; ++y)
@@ -244,19 +249,27 @@ TEST_CASE("raster: depth of a tilted plane crossing the near plane matches the a
             }
             if (!want || !got) continue;
             ++covered;
-            const double err = std::fabs(double(g.depth.at(x, y)) - plane_depth(cam, n_eye, d_eye, x, y));
-            max_err = std::max(max_err, err);
+            const double err =
+                std::fabs(double(g.depth.at(x, y)) - plane_depth(cam, P, n_eye, d_eye, x, y));
+            if (err > max_err) {
+                max_err = err;
+                worst = {x, y};
+            }
             // Normals: the floor's eye-space normal everywhere (mesh without normals: face normal).
-            const double dn = std::fabs(g.nx.at(x, y) - n_eye.x) + std::fabs(g.ny.at(x, y) - n_eye.y) +
+            const double dn = std::fabs(g.nx.at(x, y) - n_eye.x) +
+                              std::fabs(g.ny.at(x, y) - n_eye.y) +
                               std::fabs(g.nz.at(x, y) - n_eye.z);
             CHECK(dn < 1e-5);
         }
     INFO("max window-depth error " << max_err);
-    std::printf("raster tilted plane: %zu pixels, max |depth - analytic| = %.3g\n", covered, max_err);
+    std::printf(
+        "raster tilted plane: %zu pixels, max |depth - analytic| = %.3g at (%d, %d), depth %.9g\n",
+        covered, max_err, worst.x, worst.y, g.depth.at(worst.x, worst.y));
     CHECK(covered > size_t(cam.width * cam.height / 3));
     CHECK(mismatched == 0);
-    // Measured 6e-8 (float32 rounding of depths near 1, ulp 6e-8, plus 1/256-pixel snapping).
-    CHECK(max_err < 2.5e-7);
+    // Measured 2.97e-8: half an ulp of float32 in [0.5, 1). Depth is a double-precision plane
+    // through the unsnapped vertices, rounded once, so the bound is one ulp there (2^-24).
+    CHECK(max_err <= 0x1p-24);
 }
 
 TEST_CASE("raster: triangles behind the eye draw nothing; a camera inside a box sees only walls",
@@ -277,19 +290,23 @@ TEST_CASE("raster: triangles behind the eye draw nothing; a camera inside a box 
     CHECK(count_value(g.prim_id, kNoPrimitive) == size_t(cam.width * cam.height));
     CHECK(st.triangles_culled == 1);
 
-    Mesh box = builtin_mesh("box"); // unit cube; centre it on the eye, scale it up
-    for (glm::vec3& p : box.positions) p = (p - glm::vec3(0.5f)) * 4.0f;
+    Mesh box = builtin_mesh("box"); // unit cube centred on the origin, around the eye
+    for (glm::vec3& p : box.positions) p = p * 4.0f;
     for (int view = 0; view < 3; ++view) {
-        cam.target = view == 0 ? glm::vec3(0, 0, -1) : view == 1 ? glm::vec3(1, 0.3f, 0.2f) : glm::vec3(0.2f, -1, 0.1f);
+        cam.target = view == 0   ? glm::vec3(0, 0, -1)
+                     : view == 1 ? glm::vec3(1, 0.3f, 0.2f)
+                                 : glm::vec3(0.2f, -1, 0.1f);
         cam.up = view == 2 ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-        g = rasterize(box, view_matrix(cam), projection_matrix(cam), viewport(cam.width, cam.height), &st);
+        g = rasterize(box, view_matrix(cam), projection_matrix(cam),
+                      viewport(cam.width, cam.height), &st);
         INFO("view " << view);
         CHECK(count_value(g.prim_id, kNoPrimitive) == 0);
     }
 }
 
 TEST_CASE("raster: normals of a sphere match the analytic normals", "[raster]") {
-    Mesh sphere = builtin_mesh("sphere"); // unit icosphere with smooth normals
+    Mesh sphere = builtin_mesh("sphere"); // icosphere of radius 0.5 with smooth normals
+    for (glm::vec3& p : sphere.positions) p = p * 2.0f;
     Camera cam;
     cam.eye = {0.0f, 0.0f, 3.0f};
     cam.target = {0.0f, 0.0f, 0.0f};
@@ -307,8 +324,8 @@ TEST_CASE("raster: normals of a sphere match the analytic normals", "[raster]") 
         for (int x = 0; x < cam.width; ++x) {
             if (g.depth.at(x, y) >= 1.0f) continue;
             // Ray-sphere intersection in eye space (sphere centre at (0, 0, -3), radius 1).
-            const glm::dvec3 dir = glm::normalize(glm::dvec3(((x + 0.5) / cam.width * 2 - 1) * t,
-                                                             ((y + 0.5) / cam.height * 2 - 1) * t, -1));
+            const glm::dvec3 dir = glm::normalize(glm::dvec3(
+                ((x + 0.5) / cam.width * 2 - 1) * t, ((y + 0.5) / cam.height * 2 - 1) * t, -1));
             const glm::dvec3 c(0, 0, -3);
             const double b = glm::dot(dir, c), disc = b * b - (glm::dot(c, c) - 1);
             if (disc < 0.05) continue; // silhouette pixels: the tessellation decides
@@ -322,7 +339,7 @@ TEST_CASE("raster: normals of a sphere match the analytic normals", "[raster]") 
     const double deg = max_angle * 180.0 / 3.14159265358979323846;
     std::printf("raster sphere normals: %zu pixels, max angle error %.3f deg\n", n, deg);
     CHECK(n > 5000);
-    CHECK(deg < 1.5); // tessellation error of the icosphere; interpolation itself adds ~1e-5 deg
+    CHECK(deg < 1.5); // measured 1.12: the tessellation of the level-3 icosphere, not interpolation
 }
 
 TEST_CASE("raster: buffers are bit-identical for 1, 2, 3, 4 and 8 threads", "[raster][shared]") {
@@ -331,7 +348,8 @@ TEST_CASE("raster: buffers are bit-identical for 1, 2, 3, 4 and 8 threads", "[ra
         const glm::mat4 V = view_matrix(s.camera), P = projection_matrix(s.camera);
         uint64_t ref[3] = {};
         for (int threads : {1, 2, 3, 4, 8}) {
-            const GBuffer g = rasterize(s.mesh, V, P, viewport(s.camera.width, s.camera.height, threads));
+            const GBuffer g =
+                rasterize(s.mesh, V, P, viewport(s.camera.width, s.camera.height, threads));
             const FloatPlane* n[3] = {&g.nx, &g.ny, &g.nz};
             const uint64_t h[3] = {hash_plane(g.depth), hash_planes(n, 3), hash_plane(g.prim_id)};
             if (threads == 1) std::copy(h, h + 3, ref);
@@ -357,7 +375,8 @@ TEST_CASE("raster: every shared mesh renders with sane buffers", "[raster][share
                 if (!(d >= 0.0f && d <= 1.0f)) ++bad;
                 if (d < 1.0f) {
                     ++fg;
-                    const float len2 = g.nx.at(x, y) * g.nx.at(x, y) + g.ny.at(x, y) * g.ny.at(x, y) +
+                    const float len2 = g.nx.at(x, y) * g.nx.at(x, y) +
+                                       g.ny.at(x, y) * g.ny.at(x, y) +
                                        g.nz.at(x, y) * g.nz.at(x, y);
                     if (!(std::fabs(len2 - 1.0f) < 1e-5f)) ++bad;
                     if (g.prim_id.at(x, y) >= s.mesh.triangle_count()) ++bad;
@@ -368,6 +387,7 @@ TEST_CASE("raster: every shared mesh renders with sane buffers", "[raster][share
         INFO(view << ": " << fg << " foreground pixels");
         CHECK(bad == 0);
         CHECK(fg > size_t(g.width() * g.height() / 20));
-        CHECK(st.triangles_dropped == 0);
+        // Triangles that snap to zero area at this size are dropped (ogre has a few slivers).
+        CHECK(st.triangles_dropped * 1000 < s.mesh.triangle_count());
     }
 }

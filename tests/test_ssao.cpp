@@ -152,11 +152,13 @@ TEST_CASE("ssao: an inside corner darkens toward the crease and not beyond the r
         for (int x = 0; x < cam.width; ++x) {
             const float d = r.g.depth.at(x, y);
             if (d >= 1.0f) continue;
-            const float ndc_x = (x + 0.5f) / cam.width * 2 - 1, ndc_y = (y + 0.5f) / cam.height * 2 - 1;
+            const float ndc_x = (x + 0.5f) / cam.width * 2 - 1,
+                        ndc_y = (y + 0.5f) / cam.height * 2 - 1;
             const float inv_w = 1.0f / ((d * 2 - 1) * r.proj.inv_p32 + r.proj.p22_over_p32);
-            const glm::vec4 eye(ndc_x * r.proj.inv_p00 * inv_w, ndc_y * r.proj.inv_p11 * inv_w, -inv_w, 1);
+            const glm::vec4 eye(ndc_x * r.proj.inv_p00 * inv_w, ndc_y * r.proj.inv_p11 * inv_w,
+                                -inv_w, 1);
             const glm::vec3 w = glm::vec3(Vinv * eye);
-            const double dist = std::max(0.0f, std::min(w.y, w.z)); // distance to the other plane
+            const double dist = std::max(w.y, w.z); // floor point: z; wall point: y
             if (dist > R * 1.05) {
                 ++beyond;
                 beyond_dark += ao.at(x, y) != 1.0f;
@@ -180,7 +182,7 @@ TEST_CASE("ssao: an inside corner darkens toward the crease and not beyond the r
 
 TEST_CASE("ssao: no halo on a distant wall behind a sphere; plane borders are not darker",
           "[ssao]") {
-    Mesh sphere = builtin_mesh("sphere"); // unit sphere at the origin
+    Mesh sphere = builtin_mesh("sphere"); // radius 0.5 at the origin
     Mesh m = quad({-20, -20, -10}, {20, -20, -10}, {20, 20, -10}, {-20, 20, -10});
     append_mesh(m, sphere);
     Camera cam;
@@ -204,7 +206,8 @@ TEST_CASE("ssao: no halo on a distant wall behind a sphere; plane borders are no
 
     // A tilted uniform plane filling the screen: the outermost pixel ring is not darker than the
     // interior (off-screen samples count as unoccluded).
-    const Rendered t = render(quad({-20, -1, -20}, {20, -1, -20}, {20, -1, 20}, {-20, -1, 20}), cam);
+    const Rendered t =
+        render(quad({-20, -1, -20}, {20, -1, -20}, {20, -1, 20}, {-20, -1, 20}), cam);
     const FloatPlane tao = compute_ao(t.g, t.proj, params_with(R, 32), KernelPath::automatic, 2);
     double border = 0, interior = 0;
     size_t nb = 0, ni = 0;
@@ -232,7 +235,8 @@ TEST_CASE("ssao: blurs keep a constant image constant; the depth blur respects d
     const Rendered r = render(m, cam);
     FloatPlane flat(cam.width, cam.height, 0.625f), step(cam.width, cam.height, 0.0f);
     for (int y = 0; y < cam.height; ++y)
-        for (int x = 0; x < cam.width; ++x) step.at(x, y) = r.g.prim_id.at(x, y) < 2 ? 0.25f : 0.75f;
+        for (int x = 0; x < cam.width; ++x)
+            step.at(x, y) = r.g.prim_id.at(x, y) < 2 ? 0.25f : 0.75f;
     for (KernelPath k : supported_paths())
         for (BlurMode b : {BlurMode::box, BlurMode::depth}) {
             SsaoParams p = params_with(0.3f);
@@ -247,8 +251,10 @@ TEST_CASE("ssao: blurs keep a constant image constant; the depth blur respects d
                 }
             INFO(to_string(k) << " " << to_string(b));
             CHECK(changed == 0);
-            if (b == BlurMode::depth) CHECK(mixed == 0);
-            else CHECK(mixed > 0); // the plain box does mix: the test can tell them apart
+            if (b == BlurMode::depth)
+                CHECK(mixed == 0);
+            else
+                CHECK(mixed > 0); // the plain box does mix: the test can tell them apart
         }
 }
 
@@ -300,11 +306,13 @@ TEST_CASE("ssao: every SIMD path and thread count gives the scalar bits on every
                 const FloatPlane ref_depth = blur_ao(ref, r.g, r.proj, pb, KernelPath::scalar, 1);
                 pb.blur = BlurMode::box;
                 const FloatPlane ref_box = blur_ao(ref, r.g, r.proj, pb, KernelPath::scalar, 1);
-                const uint64_t h = hash_plane(ref), hd = hash_plane(ref_depth), hb = hash_plane(ref_box);
+                const uint64_t h = hash_plane(ref), hd = hash_plane(ref_depth),
+                               hb = hash_plane(ref_box);
                 for (KernelPath k : paths)
                     for (int threads : {1, 2, 3, 8}) {
                         if (k == KernelPath::scalar && threads == 1) continue;
-                        if (size == 0 && threads != 2 && k != KernelPath::sse) continue; // keep it quick
+                        if (size == 0 && threads != 2 && k != KernelPath::sse)
+                            continue; // keep it quick
                         INFO(view << " " << s.camera.width << "x" << s.camera.height << " "
                                   << to_string(k) << " threads " << threads << " hemisphere "
                                   << hemisphere);

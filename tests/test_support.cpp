@@ -9,7 +9,9 @@ std::filesystem::path shared_dir() {
     return SSAO_SHARED_DIR;
 }
 
-std::filesystem::path shared_mesh(const std::string& file) { return shared_dir() / "meshes" / file; }
+std::filesystem::path shared_mesh(const std::string& file) {
+    return shared_dir() / "meshes" / file;
+}
 
 std::filesystem::path output_dir() {
     std::filesystem::path dir = SSAO_TEST_OUTPUT_DIR;

@@ -23,11 +23,13 @@ std::filesystem::path temp_name(const std::filesystem::path& path) {
     return t;
 }
 
-void write_pixels(const std::filesystem::path& path, const OIIO::ImageSpec& spec, const void* top_first) {
+void write_pixels(const std::filesystem::path& path, const OIIO::ImageSpec& spec,
+                  const void* top_first) {
     const std::filesystem::path tmp = temp_name(path);
     auto out = OIIO::ImageOutput::create(path.string());
     if (!out) throw Error("cannot write " + path.string() + ": " + OIIO::geterror());
-    if (!out->open(tmp.string(), spec) || !out->write_image(spec.format, top_first) || !out->close()) {
+    if (!out->open(tmp.string(), spec) || !out->write_image(spec.format, top_first) ||
+        !out->close()) {
         const std::string err = out->geterror();
         std::error_code ec;
         std::filesystem::remove(tmp, ec);

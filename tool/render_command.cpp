@@ -80,27 +80,45 @@ RenderOptions parse(int argc, char** argv) {
         if (arg == "--help" || arg == "-h") {
             render_usage();
             std::exit(0);
-        } else if (arg == "--width") o.width = parse_int(arg, a.value(arg), 1, 65536);
-        else if (arg == "--height") o.height = parse_int(arg, a.value(arg), 1, 65536);
-        else if (arg == "--threads") o.threads = parse_int(arg, a.value(arg), 1, 1024);
-        else if (arg == "--out") o.out = a.value(arg);
-        else if (arg == "--repeat") o.repeat = parse_int(arg, a.value(arg), 1, 100000);
-        else if (arg == "--json") o.json = true;
-        else if (arg == "--samples") o.params.samples = parse_int(arg, a.value(arg), 1, 4096);
+        } else if (arg == "--width")
+            o.width = parse_int(arg, a.value(arg), 1, 65536);
+        else if (arg == "--height")
+            o.height = parse_int(arg, a.value(arg), 1, 65536);
+        else if (arg == "--threads")
+            o.threads = parse_int(arg, a.value(arg), 1, 1024);
+        else if (arg == "--out")
+            o.out = a.value(arg);
+        else if (arg == "--repeat")
+            o.repeat = parse_int(arg, a.value(arg), 1, 100000);
+        else if (arg == "--json")
+            o.json = true;
+        else if (arg == "--samples")
+            o.params.samples = parse_int(arg, a.value(arg), 1, 4096);
         else if (arg == "--radius") {
             o.params.radius = parse_float(arg, a.value(arg), 1e-30f, 1e30f);
             o.radius_set = true;
-        } else if (arg == "--bias") o.params.bias = parse_float(arg, a.value(arg), 0.0f, 0.999f);
-        else if (arg == "--falloff") o.params.falloff_power = parse_int(arg, a.value(arg), 0, 8);
-        else if (arg == "--noise") o.params.noise_size = parse_int(arg, a.value(arg), 1, 64);
-        else if (arg == "--seed") o.params.seed = uint64_t(parse_int(arg, a.value(arg), 0, 2147483647));
-        else if (arg == "--no-hemisphere") o.params.hemisphere = false;
-        else if (arg == "--blur") o.params.blur = parse_blur_mode(a.value(arg));
-        else if (arg == "--blur-size") o.params.blur_size = parse_int(arg, a.value(arg), 0, 64);
-        else if (arg == "--kernel") o.kernel = parse_kernel_path(a.value(arg));
-        else if (!arg.empty() && arg[0] == '-') throw Error("render: unknown option " + arg);
-        else if (o.file.empty()) o.file = arg;
-        else throw Error("render: more than one FILE given ('" + o.file + "', '" + arg + "')");
+        } else if (arg == "--bias")
+            o.params.bias = parse_float(arg, a.value(arg), 0.0f, 0.999f);
+        else if (arg == "--falloff")
+            o.params.falloff_power = parse_int(arg, a.value(arg), 0, 8);
+        else if (arg == "--noise")
+            o.params.noise_size = parse_int(arg, a.value(arg), 1, 64);
+        else if (arg == "--seed")
+            o.params.seed = uint64_t(parse_int(arg, a.value(arg), 0, 2147483647));
+        else if (arg == "--no-hemisphere")
+            o.params.hemisphere = false;
+        else if (arg == "--blur")
+            o.params.blur = parse_blur_mode(a.value(arg));
+        else if (arg == "--blur-size")
+            o.params.blur_size = parse_int(arg, a.value(arg), 0, 64);
+        else if (arg == "--kernel")
+            o.kernel = parse_kernel_path(a.value(arg));
+        else if (!arg.empty() && arg[0] == '-')
+            throw Error("render: unknown option " + arg);
+        else if (o.file.empty())
+            o.file = arg;
+        else
+            throw Error("render: more than one FILE given ('" + o.file + "', '" + arg + "')");
     }
     if (o.file.empty()) throw Error("render: no FILE given (try ssao render --help)");
     return o;
@@ -120,7 +138,8 @@ void render_usage() {
         "  --repeat K              render K times, print the median time of each pass\n"
         "  --json                  print one JSON object (keys in README, 'ssao render --json')\n"
         "  --samples N             SSAO samples per pixel, 1..4096 (default 16)\n"
-        "  --radius R              eye-space radius (default: 3%% of the scene's bounding-box diagonal)\n"
+        "  --radius R              eye-space radius (default: 3%% of the scene's bounding-box "
+        "diagonal)\n"
         "  --bias B                depth bias as a fraction of R (default 0.02)\n"
         "  --falloff P             occluder weight (1 - d/R)^P, 0 = binary (default 1)\n"
         "  --noise N               random-vector tile size (default 4)\n"
@@ -157,7 +176,7 @@ int render_command(int argc, char** argv) {
     const FloatPlane* normal[3] = {&g.nx, &g.ny, &g.nz};
     const FloatPlane* ao_raw[1] = {&frame.ao_raw};
     const FloatPlane* ao[1] = {&frame.ao};
-    std::vector<std::string> outputs = {prefix + ".depth.exr", prefix + ".normal.exr",
+    std::vector<std::string> outputs = {prefix + ".depth.exr",  prefix + ".normal.exr",
                                         prefix + ".ao_raw.exr", prefix + ".ao.exr",
                                         prefix + ".ao.png",     prefix + ".shaded.png"};
     io::write_exr(outputs[0], depth, 1);

@@ -28,7 +28,9 @@ uint32_t float_bits(float f) {
 }
 } // namespace
 
-template <class T> void Plane<T>::Free::operator()(T* p) const { std::free(p); }
+template <class T> void Plane<T>::Free::operator()(T* p) const {
+    std::free(p);
+}
 
 template <class T> Plane<T>::Plane(int width, int height, T fill_value) {
     if (width < 0 || height < 0) throw std::bad_array_new_length();
@@ -42,8 +44,9 @@ template <class T> Plane<T>::Plane(int width, int height, T fill_value) {
     T* p = static_cast<T*>(std::aligned_alloc(kBaseAlign, bytes));
     if (!p) throw std::bad_alloc();
     data_.reset(p);
-    std::memset(static_cast<void*>(p), 0, bytes);
     fill(fill_value);
+    for (size_t i = stride_ * size_t(height); i < bytes / sizeof(T); ++i)
+        p[i] = fill_value; // slack
 }
 
 template <class T> void Plane<T>::fill(T value) {

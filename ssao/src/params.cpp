@@ -33,20 +33,28 @@ void validate(const SsaoParams& p) {
 
 const char* to_string(BlurMode mode) {
     switch (mode) {
-    case BlurMode::none: return "none";
-    case BlurMode::box: return "box";
-    case BlurMode::depth: return "depth";
+    case BlurMode::none:
+        return "none";
+    case BlurMode::box:
+        return "box";
+    case BlurMode::depth:
+        return "depth";
     }
     return "?";
 }
 
 const char* to_string(KernelPath path) {
     switch (path) {
-    case KernelPath::automatic: return "auto";
-    case KernelPath::scalar: return "scalar";
-    case KernelPath::sse: return "sse";
-    case KernelPath::avx2: return "avx2";
-    case KernelPath::avx512: return "avx512";
+    case KernelPath::automatic:
+        return "auto";
+    case KernelPath::scalar:
+        return "scalar";
+    case KernelPath::sse:
+        return "sse";
+    case KernelPath::avx2:
+        return "avx2";
+    case KernelPath::avx512:
+        return "avx512";
     }
     return "?";
 }

@@ -52,6 +52,8 @@ FrameHashes hash_frame(const Frame& f) {
     return h;
 }
 
-float default_radius(const Mesh& mesh) { return 0.03f * mesh_bounds(mesh).diagonal(); }
+float default_radius(const Mesh& mesh) {
+    return 0.03f * mesh_bounds(mesh).diagonal();
+}
 
 } // namespace ssao

@@ -20,7 +20,9 @@ uint32_t Pcg32::next() {
     return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
 }
 
-float Pcg32::next_unit() { return float(next() >> 8) * 0x1.0p-24f; }
+float Pcg32::next_unit() {
+    return float(next() >> 8) * 0x1.0p-24f;
+}
 
 namespace {
 constexpr uint64_t kKernelStream = 1, kNoiseStream = 2;
@@ -60,7 +62,8 @@ std::vector<glm::vec3> make_noise_texture(int noise_size, bool hemisphere, uint6
             const float y = rng.next_unit() * 2.0f - 1.0f;
             const float z = hemisphere ? 0.0f : rng.next_unit() * 2.0f - 1.0f;
             const float len2 = x * x + y * y + z * z;
-            // Rejection keeps the direction uniform; the lower bound keeps the normalization exact enough.
+            // Rejection keeps the direction uniform; the lower bound keeps the normalization exact
+            // enough.
             if (len2 <= 1.0f && len2 > 1e-4f) {
                 const float inv_len = 1.0f / std::sqrt(len2);
                 v = glm::vec3(x * inv_len, y * inv_len, z * inv_len);

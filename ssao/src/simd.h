@@ -38,7 +38,9 @@ struct Lanes {
     static bool any(M m) { return _mm_movemask_ps(m) != 0; }
     static F select(M m, F a, F b) { return _mm_blendv_ps(b, a, m); }
     static I to_int(F a) { return _mm_cvttps_epi32(a); }
-    static I imul_add(I a, int s, I b) { return _mm_add_epi32(_mm_mullo_epi32(a, _mm_set1_epi32(s)), b); }
+    static I imul_add(I a, int s, I b) {
+        return _mm_add_epi32(_mm_mullo_epi32(a, _mm_set1_epi32(s)), b);
+    }
     static I iload(const int* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
     // No gather instruction before AVX2: lane by lane, only where the mask is set.
     static F gather(const float* base, I idx, M m, F fallback) {
@@ -104,12 +106,16 @@ struct Lanes {
     static F mul(F a, F b) { return _mm512_mul_ps(a, b); }
     static F div(F a, F b) { return _mm512_div_ps(a, b); }
     static F sqrt(F a) { return _mm512_sqrt_ps(a); }
-    static F floor(F a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+    static F floor(F a) {
+        return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    }
     static F neg(F a) {
-        return _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(a), _mm512_set1_epi32(int(0x80000000u))));
+        return _mm512_castsi512_ps(
+            _mm512_xor_si512(_mm512_castps_si512(a), _mm512_set1_epi32(int(0x80000000u))));
     }
     static F abs(F a) {
-        return _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(a), _mm512_set1_epi32(0x7fffffff)));
+        return _mm512_castsi512_ps(
+            _mm512_and_si512(_mm512_castps_si512(a), _mm512_set1_epi32(0x7fffffff)));
     }
     static M lt(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
     static M le(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }

@@ -21,11 +21,14 @@ struct Kernels {
 
 Kernels kernels_for(KernelPath path) {
     switch (resolve_kernel_path(path)) {
-    case KernelPath::sse: return {detail::ao_rows_sse41, detail::blur_h_sse41, detail::blur_v_sse41};
-    case KernelPath::avx2: return {detail::ao_rows_avx2, detail::blur_h_avx2, detail::blur_v_avx2};
+    case KernelPath::sse:
+        return {detail::ao_rows_sse41, detail::blur_h_sse41, detail::blur_v_sse41};
+    case KernelPath::avx2:
+        return {detail::ao_rows_avx2, detail::blur_h_avx2, detail::blur_v_avx2};
     case KernelPath::avx512:
         return {detail::ao_rows_avx512, detail::blur_h_avx512, detail::blur_v_avx512};
-    default: return {detail::ao_rows_scalar, detail::blur_h_scalar, detail::blur_v_scalar};
+    default:
+        return {detail::ao_rows_scalar, detail::blur_h_scalar, detail::blur_v_scalar};
     }
 }
 
@@ -61,10 +64,14 @@ Projection make_projection(const glm::mat4& m) {
 bool kernel_path_supported(KernelPath path) {
     switch (path) {
     case KernelPath::automatic:
-    case KernelPath::scalar: return true;
-    case KernelPath::sse: return __builtin_cpu_supports("sse4.1");
-    case KernelPath::avx2: return __builtin_cpu_supports("avx2");
-    case KernelPath::avx512: return __builtin_cpu_supports("avx512f");
+    case KernelPath::scalar:
+        return true;
+    case KernelPath::sse:
+        return __builtin_cpu_supports("sse4.1");
+    case KernelPath::avx2:
+        return __builtin_cpu_supports("avx2");
+    case KernelPath::avx512:
+        return __builtin_cpu_supports("avx512f");
     }
     return false;
 }
@@ -76,7 +83,8 @@ KernelPath resolve_kernel_path(KernelPath requested) {
         return KernelPath::scalar;
     }
     if (!kernel_path_supported(requested))
-        throw Error(std::string("kernel path '") + to_string(requested) + "' is not supported by this CPU");
+        throw Error(std::string("kernel path '") + to_string(requested) +
+                    "' is not supported by this CPU");
     return requested;
 }
 
@@ -85,8 +93,10 @@ FloatPlane compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams
     validate(params);
     check_gbuffer(g, "compute_ao");
     const Kernels k = kernels_for(path);
-    const std::vector<glm::vec3> kernel = make_sample_kernel(params.samples, params.hemisphere, params.seed);
-    const std::vector<glm::vec3> noise = make_noise_texture(params.noise_size, params.hemisphere, params.seed);
+    const std::vector<glm::vec3> kernel =
+        make_sample_kernel(params.samples, params.hemisphere, params.seed);
+    const std::vector<glm::vec3> noise =
+        make_noise_texture(params.noise_size, params.hemisphere, params.seed);
     std::vector<float> kx, ky, kz, rx, ry, rz;
     for (const glm::vec3& v : kernel) kx.push_back(v.x), ky.push_back(v.y), kz.push_back(v.z);
     for (const glm::vec3& v : noise) rx.push_back(v.x), ry.push_back(v.y), rz.push_back(v.z);

@@ -12,11 +12,15 @@ namespace ssao::detail {
 namespace {
 
 // Left-to-right sums: the order the SIMD kernels use.
-inline float dot3(const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline float dot3(const glm::vec3& a, const glm::vec3& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline glm::vec3 cross3(const glm::vec3& a, const glm::vec3& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline glm::vec3 scale3(const glm::vec3& v, float s) { return {v.x * s, v.y * s, v.z * s}; }
+inline glm::vec3 scale3(const glm::vec3& v, float s) {
+    return {v.x * s, v.y * s, v.z * s};
+}
 
 // Step 1 (and step 5): eye-space position from NDC through the inverse projection,
 // P^-1 (x, y, z, 1) = (x / P00, y / P11, -1, (z + P22) / P32), then the divide by w.
@@ -42,7 +46,8 @@ float ambient_occlusion(const AoJob& j, int x, int y) {
     // Step 1: F in eye space, from its pixel centre and depth.
     const float u = (float(x) + 0.5f) / float(j.width);
     const float v = (float(y) + 0.5f) / float(j.height);
-    const glm::vec3 p = reconstruct_eye_position(j, u * 2.0f - 1.0f, v * 2.0f - 1.0f, depth * 2.0f - 1.0f);
+    const glm::vec3 p =
+        reconstruct_eye_position(j, u * 2.0f - 1.0f, v * 2.0f - 1.0f, depth * 2.0f - 1.0f);
 
     // The random vector of this pixel: the noise texture tiled over the screen.
     const int noise_index = (y % j.noise_size) * j.noise_size + (x % j.noise_size);
@@ -136,7 +141,9 @@ void blur_h_scalar(const BlurJob& j, int y0, int y1) {
             }
             float sum = 0.0f, weight = 0.0f;
             for (int o = j.lo; o <= j.hi; ++o) {
-                const int xt = x + o < 0 ? 0 : x + o >= j.width ? j.width - 1 : x + o; // clamp to edge
+                const int xt = x + o < 0          ? 0
+                               : x + o >= j.width ? j.width - 1
+                                                  : x + o; // clamp to edge
                 const float w = tap_weight(j, dz[x], dz[xt]);
                 sum = sum + w * in[xt];
                 weight = weight + w;

@@ -25,14 +25,19 @@ inline V3 cross3(const V3& a, const V3& b) {
     return {L::sub(L::mul(a.y, b.z), L::mul(a.z, b.y)), L::sub(L::mul(a.z, b.x), L::mul(a.x, b.z)),
             L::sub(L::mul(a.x, b.y), L::mul(a.y, b.x))};
 }
-inline V3 scale3(const V3& v, F s) { return {L::mul(v.x, s), L::mul(v.y, s), L::mul(v.z, s)}; }
-inline V3 sub3(const V3& a, const V3& b) { return {L::sub(a.x, b.x), L::sub(a.y, b.y), L::sub(a.z, b.z)}; }
+inline V3 scale3(const V3& v, F s) {
+    return {L::mul(v.x, s), L::mul(v.y, s), L::mul(v.z, s)};
+}
+inline V3 sub3(const V3& a, const V3& b) {
+    return {L::sub(a.x, b.x), L::sub(a.y, b.y), L::sub(a.z, b.z)};
+}
 inline V3 select3(M m, const V3& a, const V3& b) {
     return {L::select(m, a.x, b.x), L::select(m, a.y, b.y), L::select(m, a.z, b.z)};
 }
 
 inline V3 reconstruct_eye_position(const AoJob& j, F ndc_x, F ndc_y, F ndc_z) {
-    const F inv_w = L::div(L::set1(1.0f), L::add(L::mul(ndc_z, L::set1(j.inv_p32)), L::set1(j.p22_over_p32)));
+    const F inv_w =
+        L::div(L::set1(1.0f), L::add(L::mul(ndc_z, L::set1(j.inv_p32)), L::set1(j.p22_over_p32)));
     return {L::mul(L::mul(ndc_x, L::set1(j.inv_p00)), inv_w),
             L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), inv_w), L::neg(inv_w)};
 }
@@ -85,8 +90,8 @@ inline PixelGroup begin_group(const AoJob& j, int x0, int y) {
         const M parallel = L::mnot(L::gt(t2, L::set1(1e-6f)));
         if (L::any(parallel)) {
             const M use_xy = L::gt(L::abs(n.x), L::set1(0.5f));
-            const V3 alt = select3(use_xy, V3{L::neg(n.y), n.x, L::zero()},
-                                   V3{L::zero(), L::neg(n.z), n.y});
+            const V3 alt =
+                select3(use_xy, V3{L::neg(n.y), n.x, L::zero()}, V3{L::zero(), L::neg(n.z), n.y});
             t = select3(parallel, alt, t);
             t2 = L::select(parallel, dot3(alt, alt), t2);
         }
@@ -130,7 +135,8 @@ inline void add_sample(const AoJob& j, PixelGroup& g, int i) {
                                    L::to_int(L::select(valid, tex_x, L::zero())));
     const F occluder_depth = L::gather(j.depth, index, valid, L::set1(1.0f));
 
-    const V3 o = reconstruct_eye_position(j, sx, sy, L::sub(L::mul(occluder_depth, L::set1(2.0f)), L::set1(1.0f)));
+    const V3 o = reconstruct_eye_position(
+        j, sx, sy, L::sub(L::mul(occluder_depth, L::set1(2.0f)), L::set1(1.0f)));
     const M occluded = L::ge(o.z, L::add(s.z, L::set1(j.bias_eye)));
     const V3 d = sub3(o, g.p);
     const F distance = L::sqrt(dot3(d, d));
@@ -193,7 +199,9 @@ void blur_h(const BlurJob& j, int y0, int y1) {
                     depth = L::load(dz + x + o);
                 } else { // clamp to edge lane by lane, as the reference does
                     for (int l = 0; l < L::kWidth; ++l) {
-                        const int xt = x + l + o < 0 ? 0 : x + l + o >= j.width ? j.width - 1 : x + l + o;
+                        const int xt = x + l + o < 0          ? 0
+                                       : x + l + o >= j.width ? j.width - 1
+                                                              : x + l + o;
                         tv[l] = in[xt];
                         td[l] = dz[xt];
                     }
@@ -223,7 +231,8 @@ void blur_v(const BlurJob& j, int y0, int y1) {
                 sum = L::add(sum, L::mul(w, L::load(j.in + at)));
                 weight = L::add(weight, w);
             }
-            L::store(out + x, blur_finish(j, sum, weight, centre, L::load(j.in + size_t(y) * j.stride + size_t(x))));
+            L::store(out + x, blur_finish(j, sum, weight, centre,
+                                          L::load(j.in + size_t(y) * j.stride + size_t(x))));
         }
     }
 }

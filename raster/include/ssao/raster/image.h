@@ -19,6 +19,11 @@ template <class T> class Plane {
     int width() const { return width_; }
     int height() const { return height_; }
     size_t stride() const { return stride_; } // elements per row
+    // Keeps the allocation when the size is unchanged (contents are then left as they were):
+    // reusing buffers frame to frame avoids page faults, which cost more than the pass itself.
+    void resize(int width, int height) {
+        if (width != width_ || height != height_) *this = Plane(width, height);
+    }
     T* row(int y) { return data_.get() + size_t(y) * stride_; }
     const T* row(int y) const { return data_.get() + size_t(y) * stride_; }
     T& at(int x, int y) { return row(y)[x]; }

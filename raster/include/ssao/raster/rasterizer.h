@@ -13,9 +13,9 @@ namespace ssao {
 constexpr uint32_t kNoPrimitive = 0xffffffffu;
 
 struct GBuffer {
-    FloatPlane depth;         // window depth in [0, 1] (glDepthRange(0, 1)), cleared to 1.0
-    FloatPlane nx, ny, nz;    // eye-space unit normals; (0, 0, 0) where depth is 1.0
-    Plane<uint32_t> prim_id;  // index of the visible input triangle, or kNoPrimitive
+    FloatPlane depth;        // window depth in [0, 1] (glDepthRange(0, 1)), cleared to 1.0
+    FloatPlane nx, ny, nz;   // eye-space unit normals; (0, 0, 0) where depth is 1.0
+    Plane<uint32_t> prim_id; // index of the visible input triangle, or kNoPrimitive
 
     int width() const { return depth.width(); }
     int height() const { return depth.height(); }
@@ -23,7 +23,7 @@ struct GBuffer {
 
 struct RasterParams {
     int width = 0, height = 0;
-    int threads = 1;          // 1 = serial, no pool
+    int threads = 1; // 1 = serial, no pool
     bool cull_backfaces = false;
 };
 
@@ -42,6 +42,11 @@ struct RasterStats {
 // Throws ssao::Error for sizes outside [1, 65536] or an index out of range.
 GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                   const RasterParams& params, RasterStats* stats = nullptr);
+
+// The same into an existing G-buffer, reusing its memory when the size matches (for repeated
+// frames). Every pixel of every plane is rewritten.
+void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
+               const RasterParams& params, GBuffer& out, RasterStats* stats = nullptr);
 
 // Test hook: how many triangles cover each pixel centre, ignoring depth (the same set-up, clipping
 // and fill rule as rasterize). A closed mesh must give exactly 1 inside its silhouette.

@@ -22,7 +22,8 @@ struct Pcg32 {
 std::vector<glm::vec3> make_sample_kernel(int samples, bool hemisphere, uint64_t seed);
 
 // noise_size^2 random unit vectors, row-major, row 0 at the bottom. Hemisphere mode: in the xy
-// plane (rotation of the kernel about the normal); sphere mode: on the unit sphere (reflection plane).
+// plane (rotation of the kernel about the normal); sphere mode: on the unit sphere (reflection
+// plane).
 std::vector<glm::vec3> make_noise_texture(int noise_size, bool hemisphere, uint64_t seed);
 
 } // namespace ssao

@@ -12,10 +12,11 @@ namespace ssao {
 // eye = vec3(ndc.x * inv_p00, ndc.y * inv_p11, -1) / (ndc.z * inv_p32 + p22_over_p32)
 // which is P^-1 * (ndc, 1) with its zero entries dropped, followed by the divide by w.
 struct Projection {
-    float p00, p11, p22, p32;           // P[0][0], P[1][1], P[2][2], P[3][2]
+    float p00, p11, p22, p32; // P[0][0], P[1][1], P[2][2], P[3][2]
     float inv_p00, inv_p11, inv_p32, p22_over_p32;
 };
-Projection make_projection(const glm::mat4& projection); // throws ssao::Error if not a GL perspective
+Projection
+make_projection(const glm::mat4& projection); // throws ssao::Error if not a GL perspective
 
 // The ISA path that `automatic` picks on this CPU, and whether a path can run here.
 KernelPath resolve_kernel_path(KernelPath requested); // throws ssao::Error if unsupported
@@ -23,8 +24,8 @@ bool kernel_path_supported(KernelPath path);
 
 // Raw AO in [0, 1] (1 = unoccluded, and for background pixels). Bit-identical for every path and
 // thread count.
-FloatPlane compute_ao(const GBuffer& gbuffer, const Projection& projection, const SsaoParams& params,
-                      KernelPath path, int threads);
+FloatPlane compute_ao(const GBuffer& gbuffer, const Projection& projection,
+                      const SsaoParams& params, KernelPath path, int threads);
 
 // The blur selected by params.blur (none returns a copy). Same guarantees as compute_ao.
 FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& gbuffer, const Projection& projection,

@@ -1,0 +1,321 @@
+// ssao_report: measures our SSAO's speed against its error, where the error is taken against two
+// references (the converged SSAO: the grain; the ray-traced AO: the accuracy). See
+// bench/results/README.md for what it writes and how to read it.
+#include "report.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "ssao/raster/parallel.h"
+
+#ifndef SSAO_SHARED_DIR
+#define SSAO_SHARED_DIR "../shared"
+#endif
+#ifndef SSAO_SOURCE_DIR
+#define SSAO_SOURCE_DIR "."
+#endif
+#ifndef SSAO_REPORT_DIR
+#define SSAO_REPORT_DIR "bench/report"
+#endif
+
+namespace ssao::report {
+
+double now_ms() {
+    using namespace std::chrono;
+    return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+std::string fmt(const char* format, ...) {
+    char buf[1024];
+    va_list ap;
+    va_start(ap, format);
+    std::vsnprintf(buf, sizeof buf, format, ap);
+    va_end(ap);
+    return buf;
+}
+
+void progress(const char* format, ...) {
+    static const double start = now_ms();
+    char buf[1024];
+    va_list ap;
+    va_start(ap, format);
+    std::vsnprintf(buf, sizeof buf, format, ap);
+    va_end(ap);
+    const int s = int((now_ms() - start) / 1000.0);
+    std::fprintf(stderr, "[%3d:%02d] %s\n", s / 60, s % 60, buf);
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+    std::filesystem::create_directories(path.parent_path());
+    const std::filesystem::path tmp = path.string() + ".tmp";
+    {
+        std::ofstream f(tmp);
+        f << text;
+        if (!f) throw Error("cannot write " + tmp.string());
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+std::vector<std::string> scene_names(const Options& opt) {
+    std::vector<std::string> names = opt.scenes;
+    if (names.empty()) {
+        for (const auto& e : std::filesystem::directory_iterator(opt.meshes))
+            if (e.path().extension() == ".view") names.push_back(e.path().stem().string());
+        std::sort(names.begin(), names.end());
+    }
+    if (names.empty()) throw Error("no .view files in " + opt.meshes.string());
+    return names;
+}
+
+LoadedScene load(const Options& opt, const std::string& name) {
+    progress("loading %s", name.c_str());
+    LoadedScene s;
+    s.name = name;
+    s.scene = load_scene(opt.meshes / (name + ".view"));
+    s.diagonal = mesh_bounds(s.scene.mesh).diagonal();
+    progress("  %zu triangles, bounding-box diagonal %g", s.scene.mesh.triangle_count(),
+             double(s.diagonal));
+    return s;
+}
+
+Camera sized(const Camera& camera, int width, int height) {
+    Camera c = camera;
+    c.width = width;
+    c.height = height;
+    return c;
+}
+
+GBuffer gbuffer_for(const Scene& scene, const Camera& camera, int threads) {
+    RasterParams rp;
+    rp.width = camera.width;
+    rp.height = camera.height;
+    rp.threads = threads;
+    return rasterize(scene.mesh, view_matrix(camera), projection_matrix(camera), rp);
+}
+
+// The same float expression as ssao::default_radius for the 3% rule, so the default is bit-equal.
+float radius_for(const LoadedScene& s, double fraction) { return float(fraction) * s.diagonal; }
+
+FloatPlane converged(const GBuffer& g, const Projection& proj, const SsaoParams& params,
+                     int samples, int seeds, int first_seed) {
+    const int W = g.width(), H = g.height();
+    std::vector<double> sum(size_t(W) * size_t(H), 0.0);
+    for (int k = 0; k < seeds; ++k) {
+        SsaoParams p = params;
+        p.seed = uint64_t(first_seed + k);
+        const FloatPlane ao = reference::converged_ssao(g, proj, p, hardware_threads(), samples);
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) sum[size_t(y) * W + x] += double(ao.at(x, y));
+    }
+    FloatPlane out(W, H, 1.0f);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) out.at(x, y) = float(sum[size_t(y) * W + x] / double(seeds));
+    return out;
+}
+
+FloatPlane raytraced(const reference::RayTracer& tracer, const Camera& camera, const GBuffer& g,
+                     const Options& opt, float radius, int falloff_power, int rays,
+                     uint32_t scramble) {
+    reference::RayAoParams p;
+    p.rays = rays;
+    p.radius = radius;
+    p.falloff_power = falloff_power;
+    p.scramble = scramble;
+    bool cached = false;
+    reference::RayAoStats st;
+    const double t0 = now_ms();
+    FloatPlane ao = reference::cached_ambient_occlusion(tracer, camera, g, p, hardware_threads(),
+                                                        opt.cache, &cached, &st);
+    if (cached)
+        progress("  ray-traced %dx%d, %d rays, p=%d, scramble %u: from the cache (%.0f ms)",
+                 camera.width, camera.height, rays, falloff_power, scramble, now_ms() - t0);
+    else
+        progress("  ray-traced %dx%d, %d rays, p=%d, scramble %u: %.1f s, %.2f Mrays/s, "
+                 "self-hits %llu, fallbacks %llu, max depth diff %.2g",
+                 camera.width, camera.height, rays, falloff_power, scramble, st.ms / 1000.0,
+                 double(st.rays) / st.ms / 1000.0, (unsigned long long)st.self_hits,
+                 (unsigned long long)st.fallback_points, st.max_depth_error);
+    return ao;
+}
+
+double single_estimate_rmse(const FloatPlane& a, const FloatPlane& b, const GBuffer& g) {
+    return reference::compare_foreground(a, b, g).rmse / std::sqrt(2.0);
+}
+
+std::string machine_description() {
+    std::string cpu = "unknown CPU";
+    std::ifstream info("/proc/cpuinfo");
+    for (std::string line; std::getline(info, line);)
+        if (line.rfind("model name", 0) == 0) {
+            cpu = line.substr(line.find(':') + 2);
+            break;
+        }
+    std::string load;
+    std::ifstream la("/proc/loadavg");
+    std::getline(la, load);
+    return fmt("%s, %d hardware threads (shared with other work; load average at start: %s), SSAO "
+               "kernel path %s",
+               cpu.c_str(), hardware_threads(), load.substr(0, 14).c_str(),
+               to_string(resolve_kernel_path(KernelPath::automatic)));
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    for (std::string item; std::getline(ss, item, sep);)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+int to_int(const std::string& s, const std::string& what) {
+    size_t used = 0;
+    int v = 0;
+    try {
+        v = std::stoi(s, &used);
+    } catch (...) {
+        used = 0;
+    }
+    if (used != s.size()) throw Error("bad number '" + s + "' for " + what);
+    return v;
+}
+
+double to_double(const std::string& s, const std::string& what) {
+    size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(s, &used);
+    } catch (...) {
+        used = 0;
+    }
+    if (used != s.size()) throw Error("bad number '" + s + "' for " + what);
+    return v;
+}
+
+const char* kUsage =
+    "usage: ssao_report COMMAND [options]\n"
+    "commands:\n"
+    "  sweep     samples x blur x threads x size for every scene: CSV, Markdown, plots, strips\n"
+    "  mc-error  Monte Carlo error of both references on one scene (--scenes NAME)\n"
+    "  epsilon   the ray-offset study (self-hits, contact shadows)\n"
+    "  radius    the radius-fraction study (--scenes, --fractions)\n"
+    "options (lists are comma-separated):\n"
+    "  --meshes DIR        folder with the .view files (default ../shared/meshes)\n"
+    "  --out DIR           where results go (default bench/results of the source tree)\n"
+    "  --cache DIR         ray-traced reference cache (default ~/.cache/ssao-reference;\n"
+    "                      $SSAO_REFERENCE_CACHE overrides; 'none' disables)\n"
+    "  --scenes LIST       .view stems (default: all)\n"
+    "  --sizes LIST        WxH (default 1280x720,1920x1080)\n"
+    "  --samples LIST      (default 4,8,16,32,64)\n"
+    "  --blurs LIST        none,box,depth\n"
+    "  --threads LIST      (default 1,2)\n"
+    "  --runs N            timed frames per configuration, median taken (default 7)\n"
+    "  --rays N            rays per pixel of the ray-traced reference (default 512)\n"
+    "  --converged N[xK]   converged SSAO: N samples, mean of K seeds (default 4096x4)\n"
+    "  --radius F          radius as a fraction of the bounding-box diagonal (default 0.03)\n"
+    "  --preset S,BLUR     the configuration shown in the strips (default 16,box)\n"
+    "  --fractions LIST    radius study fractions (default 0.01,0.02,0.03,0.05,0.08)\n"
+    "  --offsets LIST      epsilon study offsets in ulps of the coordinate magnitude\n"
+    "  --ray-counts LIST   mc-error study ray counts (default 64,256,1024)\n"
+    "  --pin-cpu N         CPU for the 1-thread timings (default 0; -1: no pinning)\n"
+    "  --no-plots          do not run gnuplot\n";
+
+Options parse(int argc, char** argv) {
+    Options o;
+    o.meshes = std::filesystem::path(SSAO_SHARED_DIR) / "meshes";
+    o.out = std::filesystem::path(SSAO_SOURCE_DIR) / "bench" / "results";
+    o.cache = reference::default_cache_dir();
+    for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + std::string(argv[i]);
+    for (int i = 2; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw Error(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--meshes") o.meshes = value();
+        else if (a == "--out") o.out = value();
+        else if (a == "--cache") {
+            const std::string v = value();
+            o.cache = v == "none" ? std::filesystem::path() : std::filesystem::path(v);
+        } else if (a == "--scenes") o.scenes = split(value(), ',');
+        else if (a == "--sizes") {
+            o.sizes.clear();
+            for (const std::string& s : split(value(), ',')) {
+                const auto x = s.find('x');
+                if (x == std::string::npos) throw Error("bad size '" + s + "' (WxH)");
+                o.sizes.emplace_back(to_int(s.substr(0, x), "--sizes"),
+                                     to_int(s.substr(x + 1), "--sizes"));
+            }
+        } else if (a == "--samples") {
+            o.samples.clear();
+            for (const std::string& s : split(value(), ',')) o.samples.push_back(to_int(s, a));
+        } else if (a == "--blurs") {
+            o.blurs.clear();
+            for (const std::string& s : split(value(), ',')) o.blurs.push_back(parse_blur_mode(s));
+        } else if (a == "--threads") {
+            o.threads.clear();
+            for (const std::string& s : split(value(), ',')) o.threads.push_back(to_int(s, a));
+        } else if (a == "--runs") o.runs = to_int(value(), a);
+        else if (a == "--rays") o.rays = to_int(value(), a);
+        else if (a == "--converged") {
+            const std::string v = value();
+            const auto x = v.find('x');
+            o.converged_samples = to_int(v.substr(0, x), a);
+            o.converged_seeds = x == std::string::npos ? 1 : to_int(v.substr(x + 1), a);
+        } else if (a == "--radius") o.radius_fraction = to_double(value(), a);
+        else if (a == "--preset") {
+            const auto parts = split(value(), ',');
+            if (parts.size() != 2) throw Error("--preset needs SAMPLES,BLUR");
+            o.preset_samples = to_int(parts[0], a);
+            o.preset_blur = parse_blur_mode(parts[1]);
+        } else if (a == "--fractions") {
+            o.fractions.clear();
+            for (const std::string& s : split(value(), ',')) o.fractions.push_back(to_double(s, a));
+        } else if (a == "--offsets") {
+            o.offsets.clear();
+            for (const std::string& s : split(value(), ',')) o.offsets.push_back(to_double(s, a));
+        } else if (a == "--ray-counts") {
+            o.ray_counts.clear();
+            for (const std::string& s : split(value(), ',')) o.ray_counts.push_back(to_int(s, a));
+        } else if (a == "--pin-cpu") o.pin_cpu = to_int(value(), a);
+        else if (a == "--no-plots") o.plots = false;
+        else throw Error("unknown option '" + a + "'\n" + kUsage);
+    }
+    if (o.runs < 1) throw Error("--runs must be >= 1");
+    if (o.converged_seeds < 1) throw Error("--converged needs at least one seed");
+    return o;
+}
+
+} // namespace
+
+} // namespace ssao::report
+
+int main(int argc, char** argv) {
+    using namespace ssao::report;
+    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+        std::fputs(kUsage, argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    try {
+        const Options opt = parse(argc, argv);
+        const std::string cmd = argv[1];
+        if (cmd == "sweep") return run_sweep(opt);
+        if (cmd == "mc-error") return run_mc_error(opt);
+        if (cmd == "epsilon") return run_epsilon(opt);
+        if (cmd == "radius") return run_radius(opt);
+        std::fprintf(stderr, "unknown command '%s'\n%s", cmd.c_str(), kUsage);
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "ssao_report: %s\n", e.what());
+        return 1;
+    }
+}

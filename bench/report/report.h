@@ -1,0 +1,80 @@
+// The speed-against-error report: shared options, scene loading, references and small helpers.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ssao/ao/pipeline.h"
+#include "ssao/reference/reference.h"
+#include "ssao/scenes/scene.h"
+
+namespace ssao::report {
+
+struct Options {
+    std::filesystem::path meshes;        // folder of .view files
+    std::filesystem::path out;           // bench/results
+    std::filesystem::path cache;         // ray-traced reference cache ("" = none)
+    std::vector<std::string> scenes;     // .view stems; empty = every .view in `meshes`
+    std::vector<std::pair<int, int>> sizes{{1280, 720}, {1920, 1080}};
+    std::vector<int> samples{4, 8, 16, 32, 64};
+    std::vector<BlurMode> blurs{BlurMode::none, BlurMode::box, BlurMode::depth};
+    std::vector<int> threads{1, 2};
+    int runs = 7;                        // timed frames per configuration (median)
+    int rays = 512;                      // rays per pixel of the ray-traced reference
+    int converged_samples = 4096;        // kernel size of the converged SSAO
+    int converged_seeds = 4;             // converged SSAO = mean of this many seeds
+    double radius_fraction = 0.03;       // R = fraction * bounding-box diagonal
+    int preset_samples = 16;             // "ours at the default" in the strips
+    BlurMode preset_blur = BlurMode::box;
+    std::vector<double> fractions{0.01, 0.02, 0.03, 0.05, 0.08}; // radius study
+    std::vector<double> offsets;         // epsilon study (ulps); empty = built-in list
+    std::vector<int> ray_counts;         // mc-error study; empty = built-in list
+    int pin_cpu = 0;                     // CPU for 1-thread timings (-1: no pinning)
+    bool plots = true;                   // run gnuplot after the sweep
+    std::string command_line;            // as typed, for the Markdown
+};
+
+struct LoadedScene {
+    std::string name;
+    Scene scene;
+    float diagonal = 0; // of the mesh's bounding box
+};
+
+// Scenes named by opt.scenes (or all), sorted by name, with progress on stderr.
+std::vector<std::string> scene_names(const Options& opt);
+LoadedScene load(const Options& opt, const std::string& name);
+
+Camera sized(const Camera& camera, int width, int height);
+GBuffer gbuffer_for(const Scene& scene, const Camera& camera, int threads);
+float radius_for(const LoadedScene& s, double fraction);
+
+// The converged SSAO: mean of opt.converged_seeds independent seeds (seeds 101, 102, ...; never
+// the tested seed 1) of compute_ao with opt.converged_samples and no blur.
+FloatPlane converged(const GBuffer& g, const Projection& proj, const SsaoParams& params,
+                     int samples, int seeds, int first_seed = 101);
+
+// The ray-traced reference matching `params` (same R and falloff power), through the cache.
+FloatPlane raytraced(const reference::RayTracer& tracer, const Camera& camera, const GBuffer& g,
+                     const Options& opt, float radius, int falloff_power, int rays,
+                     uint32_t scramble = 0);
+
+// Root mean square of (a - b) over foreground pixels, divided by sqrt(2): the RMSE of one of two
+// independent, unbiased estimates.
+double single_estimate_rmse(const FloatPlane& a, const FloatPlane& b, const GBuffer& g);
+
+// Machine and run description for the Markdown headers.
+std::string machine_description();
+double now_ms();
+std::string fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
+void progress(const char* format, ...) __attribute__((format(printf, 1, 2)));
+void write_text(const std::filesystem::path& path, const std::string& text);
+
+// Subcommands.
+int run_sweep(const Options& opt);
+int run_mc_error(const Options& opt);
+int run_epsilon(const Options& opt);
+int run_radius(const Options& opt);
+
+} // namespace ssao::report

@@ -2,6 +2,8 @@
 // matrices have the same bits on every platform.
 #pragma once
 
+#include <string>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -17,6 +19,15 @@ struct Camera {
     int width = 1280;
     int height = 720;
 };
+
+// The first problem validate_camera would report: `field` is the .view key to blame ("eye",
+// "fovy_deg", ...; empty when the camera is valid) and `message` says what is wrong with it.
+struct CameraProblem {
+    std::string field;
+    std::string message;
+    explicit operator bool() const { return !field.empty(); }
+};
+CameraProblem find_camera_problem(const Camera& camera);
 
 // Throws ssao::Error naming the first bad field (non-finite values, eye == target, up parallel to
 // the view direction, fov outside [0.01, 179.99] degrees, near <= 0, far <= near, sizes outside

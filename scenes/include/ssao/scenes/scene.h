@@ -10,10 +10,12 @@
 namespace ssao {
 
 struct LoadStats {
-    size_t vertices = 0;          // OpenMesh's vertex count (after its non-manifold duplication)
-    size_t triangles = 0;         // after triangulating polygons
-    bool file_normals = false;    // the file carried vertex normals
-    size_t normals_replaced = 0;  // file normals that were zero, non-finite or missing
+    size_t vertices = 0;         // OpenMesh's vertex count (after its non-manifold duplication)
+    size_t triangles = 0;        // after triangulating polygons
+    bool file_normals = false;   // the file carried vertex normals
+    size_t normals_replaced = 0; // file normals that were zero, non-finite or missing
+    size_t file_vertices = 0;    // vertices as parsed (STL: after merging equal corners)
+    size_t faces_dropped = 0;    // faces that repeat a vertex, skipped as OpenMesh skips them
 };
 
 // Loads OBJ, PLY, OFF or STL (by extension, case-insensitive) through OpenMesh, after validating

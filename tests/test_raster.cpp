@@ -272,7 +272,7 @@ TEST_CASE("raster: depth of a tilted plane crossing the near plane matches the a
     CHECK(max_err <= 0x1p-24);
 }
 
-TEST_CASE("raster: triangles behind the eye draw nothing; a camera inside a box sees only walls",
+TEST_CASE("raster: triangles behind the eye draw nothing, a camera inside a box sees only walls",
           "[raster]") {
     Camera cam;
     cam.eye = {0.0f, 0.0f, 0.0f};

@@ -125,10 +125,11 @@ TEST_CASE("ssao: planes at grazing angles do not occlude themselves", "[ssao]") 
         std::printf("  %2d deg: %zu px, mean AO %.4f, min AO %.4f\n", angle, n, sum / n, lo);
         INFO("angle " << angle);
         REQUIRE(n > 1000);
-        // Measured: 1.0 up to 60 degrees; at 85 degrees mean 0.99x, min 0.9x (nearest-texel depth
-        // steps across grazing pixels). Bounds keep a margin below those figures.
-        CHECK(sum / n > 0.97);
-        CHECK(lo > 0.80);
+        // Measured: exactly 1 for every pixel up to 85 degrees. The occluder is reconstructed at
+        // its own texel centre, so on a plane it lies on the plane, and the tangent-plane test
+        // rejects it; before that change 85 degrees gave mean 0.955, min 0.61.
+        CHECK(sum / n == 1.0);
+        CHECK(lo == 1.0);
     }
 }
 
@@ -173,14 +174,16 @@ TEST_CASE("ssao: an inside corner darkens toward the crease and not beyond the r
     std::printf("ssao corner (R = 0.5): mean AO by distance from the crease in R/5 bins:");
     for (int b = 0; b < 5; ++b) std::printf(" %.3f", bin_sum[b] / bin_n[b]);
     std::printf("\n");
+    // Measured 0.868 0.976 0.995 1.000 1.000: darkest at the crease, never darker further out.
     for (int b = 0; b < 4; ++b) {
         REQUIRE(bin_n[b] > 20);
-        CHECK(bin_sum[b] / bin_n[b] < bin_sum[b + 1] / bin_n[b + 1]);
+        CHECK(bin_sum[b] / bin_n[b] <= bin_sum[b + 1] / bin_n[b + 1]);
     }
-    CHECK(bin_sum[0] / bin_n[0] < 0.85);
+    CHECK(bin_sum[0] / bin_n[0] < bin_sum[2] / bin_n[2]);
+    CHECK(bin_sum[0] / bin_n[0] < 0.9);
 }
 
-TEST_CASE("ssao: no halo on a distant wall behind a sphere; plane borders are not darker",
+TEST_CASE("ssao: no halo on a distant wall behind a sphere, plane borders are not darker",
           "[ssao]") {
     Mesh sphere = builtin_mesh("sphere"); // radius 0.5 at the origin
     Mesh m = quad({-20, -20, -10}, {20, -20, -10}, {20, 20, -10}, {-20, 20, -10});
@@ -222,7 +225,7 @@ TEST_CASE("ssao: no halo on a distant wall behind a sphere; plane borders are no
     CHECK(border / nb >= interior / ni - 1e-3);
 }
 
-TEST_CASE("ssao: blurs keep a constant image constant; the depth blur respects depth steps",
+TEST_CASE("ssao: blurs keep a constant image constant, the depth blur respects depth steps",
           "[ssao]") {
     Camera cam;
     cam.eye = {0, 0, 3};

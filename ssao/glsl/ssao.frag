@@ -125,14 +125,20 @@ void main() {
         // Step 3: nearest fetch of the occluder depth B.
         precise float occluder_depth = texelFetch(u_depth, ivec2(tex_x, tex_y), 0).r;
 
-        // Step 5's reconstruction: the occluder's eye position from B and the sample's coordinates.
-        precise vec3 o = reconstruct_eye_position(sx, sy, occluder_depth * 2.0 - 1.0);
+        // Step 5's reconstruction: the occluder's eye position from B and its own texel centre, so
+        // that on a plane it lies exactly on the plane.
+        precise float ox = (tex_x + 0.5) / float(size.x) * 2.0 - 1.0;
+        precise float oy = (tex_y + 0.5) / float(size.y) * 2.0 - 1.0;
+        precise vec3 o = reconstruct_eye_position(ox, oy, occluder_depth * 2.0 - 1.0);
+        precise vec3 d = o - p;
 
-        // Step 4: B in front of A (eye z grows towards the camera), by more than the bias.
-        const bool occluded = o.z >= s.z + u_bias_eye;
+        // Step 4: B in front of A (eye z grows towards the camera), by more than the bias; with
+        // normals, the occluder must also rise above F's tangent plane by the bias.
+        precise float threshold = s.z + u_bias_eye;
+        bool occluded = o.z >= threshold;
+        if (u_hemisphere) occluded = occluded && dot3(d, n) > u_bias_eye;
 
         // Step 5: weight by the occluder's distance from F.
-        precise vec3 d = o - p;
         precise float distance = sqrt(dot3(d, d));
         precise float weight = occlusion_falloff(distance);
         occlusion = occlusion + (occluded ? weight : 0.0);

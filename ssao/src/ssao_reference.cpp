@@ -97,14 +97,21 @@ float ambient_occlusion(const AoJob& j, int x, int y) {
         // Step 3: nearest fetch of the occluder depth B.
         const float occluder_depth = j.depth[size_t(tex_y) * j.stride + size_t(tex_x)];
 
-        // Step 5's reconstruction: the occluder's eye position from B and the sample's coordinates.
-        const glm::vec3 o = reconstruct_eye_position(j, sx, sy, occluder_depth * 2.0f - 1.0f);
+        // Step 5's reconstruction: the occluder's eye position from B and its own texel centre, so
+        // that on a plane it lies exactly on the plane (the sample's coordinates would put it up
+        // to half a texel's depth slope off, which is most of R at grazing angles).
+        const float ox = (tex_x + 0.5f) / float(j.width) * 2.0f - 1.0f;
+        const float oy = (tex_y + 0.5f) / float(j.height) * 2.0f - 1.0f;
+        const glm::vec3 o = reconstruct_eye_position(j, ox, oy, occluder_depth * 2.0f - 1.0f);
+        const glm::vec3 d = o - p;
 
-        // Step 4: B in front of A (eye z grows towards the camera), by more than the bias.
-        const bool occluded = o.z >= s.z + j.bias_eye;
+        // Step 4: B in front of A (eye z grows towards the camera), by more than the bias; with
+        // normals, the occluder must also rise above F's tangent plane by the bias, or a surface
+        // seen at a grazing angle would occlude itself through depth-buffer quantization.
+        bool occluded = o.z >= s.z + j.bias_eye;
+        if (j.hemisphere) occluded = occluded && dot3(d, n) > j.bias_eye;
 
         // Step 5: weight by the occluder's distance from F.
-        const glm::vec3 d = o - p;
         const float distance = std::sqrt(dot3(d, d));
         const float weight = occlusion_falloff(j, distance);
         occlusion = occlusion + (occluded ? weight : 0.0f);

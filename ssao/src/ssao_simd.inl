@@ -135,10 +135,13 @@ inline void add_sample(const AoJob& j, PixelGroup& g, int i) {
                                    L::to_int(L::select(valid, tex_x, L::zero())));
     const F occluder_depth = L::gather(j.depth, index, valid, L::set1(1.0f));
 
-    const V3 o = reconstruct_eye_position(
-        j, sx, sy, L::sub(L::mul(occluder_depth, L::set1(2.0f)), L::set1(1.0f)));
-    const M occluded = L::ge(o.z, L::add(s.z, L::set1(j.bias_eye)));
+    const F two = L::set1(2.0f), one = L::set1(1.0f);
+    const F ox = L::sub(L::mul(L::div(L::add(tex_x, half), w), two), one);
+    const F oy = L::sub(L::mul(L::div(L::add(tex_y, half), h), two), one);
+    const V3 o = reconstruct_eye_position(j, ox, oy, L::sub(L::mul(occluder_depth, two), one));
     const V3 d = sub3(o, g.p);
+    M occluded = L::ge(o.z, L::add(s.z, L::set1(j.bias_eye)));
+    if (j.hemisphere) occluded = L::mand(occluded, L::gt(dot3(d, g.n), L::set1(j.bias_eye)));
     const F distance = L::sqrt(dot3(d, d));
     const F weight = occlusion_falloff(j, distance);
     g.occlusion = L::add(g.occlusion, L::select(L::mand(valid, occluded), weight, L::zero()));

@@ -1,6 +1,6 @@
 // The whole frame, each side with its own G-buffer, on every shared mesh: bounds set from the
 // measurements in docs/glsl-twin.md (llvmpipe of Mesa 22.3.6, LLVM 15), with headroom for other
-// llvmpipe builds (see the bound table below for each figure and its margin).
+// llvmpipe builds (see TwinBounds for each figure and its margin).
 #include <catch2/catch.hpp>
 
 #include <vector>
@@ -14,21 +14,26 @@ using namespace ssao::glsl::test;
 
 namespace {
 
-// Where the measured worst case over the five meshes comes from is in the comment; each bound is
-// about 4x it, the margin a different LLVM's instruction selection (FMA in llvmpipe's viewport
-// transform, its float plane set-up) could plausibly eat without the shaders having changed.
+// Each bound is about 4x the worst case measured over the five meshes at 1280x720 and the two
+// 640x360 variants below (the comment names it). The margin is for other llvmpipe builds: which
+// vertices snap one 1/256 pixel differently depends on whether LLVM fuses llvmpipe's viewport
+// transform into an FMA (that alone moves the count by ~15%), and its float plane set-up on the
+// instruction order. No bound on the largest normal or raw-AO difference of a single pixel beyond
+// a loose one: those come from ill-conditioned pixels (vertex normals that cancel, a sample whose
+// depth comparison one ulp decides), see docs/glsl-twin.md.
 struct TwinBounds {
-    double mismatch_fraction = 2e-4; // 4.7e-5, sponza (43 px of 921,600)
-    size_t interior_mismatches = 8;  // 0 on every mesh: a few allowed for z-fighting elsewhere
-    double depth_max = 6e-5;         // 1.3e-5 (218 ulp), teapot: llvmpipe's unsnapped float planes
-    double depth_mean = 4e-7;        // 9.2e-8, CornellBox
-    double normal_p999 = 1e-2;       // 2.6e-3, sponza
-    double normal_mean = 2e-4;       // 4.9e-5, ogre
-    double ao_raw_p999 = 2e-2;       // 5.2e-3, sponza
-    double ao_raw_mean = 2e-4;       // 5.1e-5, sponza
-    double ao_max = 0.12;            // 0.031, sponza (blurred)
-    double ao_p999 = 2.5e-2;         // 6.8e-3, CornellBox (blurred)
-    double ao_mean = 2e-4;           // 4.8e-5, sponza (blurred)
+    double mismatch_fraction = 1.5e-4; // 3.8e-5, sponza (35 px of 921,600)
+    size_t interior_mismatches = 8;    // 0 everywhere: a few allowed for z-fighting elsewhere
+    double depth_max = 4e-6;           // 8.9e-7 (15 ulp), ogre: llvmpipe's float depth plane
+    double depth_mean = 2e-7;          // 5.4e-8, CornellBox
+    double normal_max = 0.08;          // 0.019, sponza: two exactly opposite vertex normals
+    double normal_p999 = 5e-4;         // 1.1e-4, sponza
+    double normal_mean = 1.5e-5;       // 3.4e-6, teapot without normals
+    double ao_raw_p999 = 1.5e-3;       // 3.1e-4, sponza
+    double ao_raw_mean = 1.5e-4;       // 3.8e-5, sponza
+    double ao_max = 0.08;              // 0.021, sponza (blurred)
+    double ao_p999 = 1.5e-2;           // 3.7e-3, sponza (blurred)
+    double ao_mean = 1.5e-4;           // 3.5e-5, sponza (blurred)
 };
 
 void check_within(const std::string& name, const TwinMeasurement& m, const TwinBounds& b) {
@@ -43,6 +48,7 @@ void check_within(const std::string& name, const TwinMeasurement& m, const TwinB
     CHECK(e.coverage.interior <= b.interior_mismatches);
     CHECK(e.depth.max <= b.depth_max);
     CHECK(e.depth.mean <= b.depth_mean);
+    CHECK(e.normal.max <= b.normal_max);
     CHECK(e.normal.p999 <= b.normal_p999);
     CHECK(e.normal.mean <= b.normal_mean);
     CHECK(e.ao_raw.p999 <= b.ao_raw_p999);

@@ -5,11 +5,14 @@
 #include <cstring>
 #include <new>
 
+#include <sys/mman.h>
+
 namespace ssao {
 
 namespace {
 constexpr size_t kRowAlignFloats = 16; // 64 bytes
 constexpr size_t kBaseAlign = 64;
+constexpr size_t kHugePage = size_t(2) << 20;
 
 struct Fnv1a64 {
     uint64_t h = 0xcbf29ce484222325ull;
@@ -40,9 +43,16 @@ template <class T> Plane<T>::Plane(int width, int height, T fill_value) {
     stride_ = (size_t(width) + per_row_align - 1) / per_row_align * per_row_align;
     // One extra aligned row of slack lets a SIMD kernel read a full vector past the last pixel.
     size_t bytes = (stride_ * size_t(height) + per_row_align) * sizeof(T);
-    bytes = (bytes + kBaseAlign - 1) / kBaseAlign * kBaseAlign;
-    T* p = static_cast<T*>(std::aligned_alloc(kBaseAlign, bytes));
+    // Large planes go on 2 MiB boundaries and ask for transparent huge pages: SSAO samples land a
+    // few hundred rows away from their pixel, and with 4 KiB pages nearly every gathered lane
+    // would also miss the TLB.
+    const size_t align = bytes >= kHugePage ? kHugePage : kBaseAlign;
+    bytes = (bytes + align - 1) / align * align;
+    T* p = static_cast<T*>(std::aligned_alloc(align, bytes));
     if (!p) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    if (align == kHugePage) ::madvise(p, bytes, MADV_HUGEPAGE); // a hint; failure is harmless
+#endif
     data_.reset(p);
     fill(fill_value);
     for (size_t i = stride_ * size_t(height); i < bytes / sizeof(T); ++i)

@@ -13,6 +13,9 @@ struct AoJob {
     const float *nx, *ny, *nz;
     size_t stride;
     int width, height;
+    // 1 / (ndc_z inv_p32 + p22_over_p32) of every pixel, background included: exactly the value
+    // reconstruct_eye_position computes from its depth (the eye distance -z).
+    const float* eye_inv_w;
     float* out; // raw AO, same stride
     // Sample kernel, structure of arrays.
     const float *kx, *ky, *kz;
@@ -23,6 +26,7 @@ struct AoJob {
     bool hemisphere;
     // Projection (see Projection in ssao.h).
     float p00, p11, inv_p00, inv_p11, inv_p32, p22_over_p32;
+    float two_over_width, two_over_height; // texel centre -> NDC
     float radius, inv_radius, bias_eye;
     int falloff_power;
 };

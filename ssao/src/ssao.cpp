@@ -102,6 +102,15 @@ FloatPlane compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams
     for (const glm::vec3& v : noise) rx.push_back(v.x), ry.push_back(v.y), rz.push_back(v.z);
 
     FloatPlane out(g.width(), g.height(), 1.0f);
+    FloatPlane eye_inv_w(g.width(), g.height(), 1.0f);
+    parallel_chunks(threads, g.height(), 16, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            const float* d = g.depth.row(y);
+            float* e = eye_inv_w.row(y);
+            for (int x = 0; x < g.width(); ++x)
+                e[x] = 1.0f / ((d[x] * 2.0f - 1.0f) * proj.inv_p32 + proj.p22_over_p32);
+        }
+    });
     detail::AoJob j;
     j.depth = g.depth.data();
     j.nx = g.nx.data();
@@ -110,7 +119,10 @@ FloatPlane compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams
     j.stride = g.depth.stride();
     j.width = g.width();
     j.height = g.height();
+    j.eye_inv_w = eye_inv_w.data();
     j.out = out.data();
+    j.two_over_width = 2.0f / float(j.width);
+    j.two_over_height = 2.0f / float(j.height);
     j.kx = kx.data();
     j.ky = ky.data();
     j.kz = kz.data();

@@ -100,8 +100,8 @@ float ambient_occlusion(const AoJob& j, int x, int y) {
         // Step 5's reconstruction: the occluder's eye position from B and its own texel centre, so
         // that on a plane it lies exactly on the plane (the sample's coordinates would put it up
         // to half a texel's depth slope off, which is most of R at grazing angles).
-        const float ox = (tex_x + 0.5f) / float(j.width) * 2.0f - 1.0f;
-        const float oy = (tex_y + 0.5f) / float(j.height) * 2.0f - 1.0f;
+        const float ox = (tex_x + 0.5f) * j.two_over_width - 1.0f;
+        const float oy = (tex_y + 0.5f) * j.two_over_height - 1.0f;
         const glm::vec3 o = reconstruct_eye_position(j, ox, oy, occluder_depth * 2.0f - 1.0f);
         const glm::vec3 d = o - p;
 

@@ -133,12 +133,15 @@ inline void add_sample(const AoJob& j, PixelGroup& g, int i) {
     // Invalid lanes may hold huge or NaN coordinates: their index is never dereferenced.
     const L::I index = L::imul_add(L::to_int(L::select(valid, tex_y, L::zero())), int(j.stride),
                                    L::to_int(L::select(valid, tex_x, L::zero())));
-    const F occluder_depth = L::gather(j.depth, index, valid, L::set1(1.0f));
+    // The reference computes 1 / w' of the occluder from its depth B; the kernels gather the same
+    // bits precomputed once per pixel (AoJob::eye_inv_w), saving a division per sample.
+    const F occluder_inv_w = L::gather(j.eye_inv_w, index, valid, L::set1(1.0f));
 
-    const F two = L::set1(2.0f), one = L::set1(1.0f);
-    const F ox = L::sub(L::mul(L::div(L::add(tex_x, half), w), two), one);
-    const F oy = L::sub(L::mul(L::div(L::add(tex_y, half), h), two), one);
-    const V3 o = reconstruct_eye_position(j, ox, oy, L::sub(L::mul(occluder_depth, two), one));
+    const F one = L::set1(1.0f);
+    const F ox = L::sub(L::mul(L::add(tex_x, half), L::set1(j.two_over_width)), one);
+    const F oy = L::sub(L::mul(L::add(tex_y, half), L::set1(j.two_over_height)), one);
+    const V3 o = {L::mul(L::mul(ox, L::set1(j.inv_p00)), occluder_inv_w),
+                  L::mul(L::mul(oy, L::set1(j.inv_p11)), occluder_inv_w), L::neg(occluder_inv_w)};
     const V3 d = sub3(o, g.p);
     M occluded = L::ge(o.z, L::add(s.z, L::set1(j.bias_eye)));
     if (j.hemisphere) occluded = L::mand(occluded, L::gt(dot3(d, g.n), L::set1(j.bias_eye)));

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <exception>
 
+#include "bench_command.h"
 #include "commands.h"
 #include "ssao/scenes/mesh.h"
 
@@ -10,7 +11,8 @@ namespace {
 void usage() {
     std::printf("usage: ssao <command> [options]\n\n"
                 "commands:\n"
-                "  render FILE   render a .view or .scene file to depth, normal and AO images\n\n"
+                "  render FILE   render a .view or .scene file to depth, normal and AO images\n"
+                "  bench         the machine-comparison benchmark: fixed workload, validated score\n\n"
                 "Run 'ssao render --help' for the options of a command.\n");
 }
 } // namespace
@@ -22,6 +24,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (!std::strcmp(argv[1], "render")) return ssao::cli::render_command(argc - 1, argv + 1);
+        if (!std::strcmp(argv[1], "bench")) return ssao::cli::bench_command(argc - 1, argv + 1);
         std::fprintf(stderr, "ssao: unknown command '%s' (try ssao --help)\n", argv[1]);
         return 2;
     } catch (const ssao::Error& e) {

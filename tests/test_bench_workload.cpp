@@ -1,0 +1,113 @@
+// The workload of `ssao bench` (tool/bench_workload.h, header-only so that it is the same code
+// here): deterministic across threads and kernel paths, its expected-hash table current, and a
+// wrong hash really caught.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "../tool/bench_workload.h"
+#include "ssao/raster/parallel.h"
+
+using namespace ssao;
+
+namespace {
+
+std::vector<KernelPath> supported_paths() {
+    std::vector<KernelPath> v;
+    for (KernelPath p : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
+        if (kernel_path_supported(p)) v.push_back(p);
+    return v;
+}
+
+FrameHashes render_item(const workload::Workload& w, const workload::Item& item, KernelPath path,
+                        int threads) {
+    const workload::BenchScene& s = w.scenes[item.scene];
+    return hash_frame(render_frame(s.mesh, s.camera, item.params, path, threads));
+}
+
+} // namespace
+
+TEST_CASE("bench workload: scenes, items and pinned presets", "[bench]") {
+    const workload::Workload w = workload::standard_workload(64, 36);
+    REQUIRE(w.scenes.size() == 2);
+    CHECK(w.scenes[0].mesh.triangle_count() == 3192);   // the default scene
+    CHECK(w.scenes[1].mesh.triangle_count() == 293888); // 2048 + 48 * (768 + 5120 + 192)
+    REQUIRE(w.items.size() == 4);
+    CHECK(w.items[0].name == "room/light");
+    CHECK(w.items[3].name == "blocks/heavy");
+    CHECK(w.expected.empty()); // the table is for 1920 x 1080 only
+    for (const workload::Item& item : w.items) {
+        CHECK_NOTHROW(validate(item.params));
+        const bool light = item.preset == workload::Preset::light;
+        CHECK(item.params.samples == (light ? 8 : 32));
+        CHECK(item.params.blur == (light ? BlurMode::box : BlurMode::depth));
+        CHECK(item.params.radius == w.scenes[item.scene].radius);
+    }
+    for (const workload::BenchScene& s : w.scenes) {
+        CHECK(s.mesh.normals.size() == s.mesh.positions.size());
+        CHECK_NOTHROW(validate_camera(s.camera));
+    }
+}
+
+TEST_CASE("bench workload: the light preset renders the same hashes for 1 and 2 threads and "
+          "every kernel path",
+          "[bench]") {
+    const workload::Workload w = workload::standard_workload(240, 136);
+    for (const workload::Item& item : w.items) {
+        if (item.preset != workload::Preset::light) continue;
+        const FrameHashes ref = render_item(w, item, KernelPath::scalar, 1);
+        for (KernelPath path : supported_paths())
+            for (int threads : {1, 2}) {
+                INFO(item.name << ", " << to_string(path) << ", " << threads << " threads");
+                CHECK(render_item(w, item, path, threads) == ref);
+            }
+        CHECK(ref.ao != ref.ao_raw); // the blur ran
+    }
+}
+
+TEST_CASE("bench workload: validation fails on a wrong expected hash", "[bench]") {
+    workload::Workload w = workload::standard_workload(96, 54);
+    const workload::Item& item = w.items[0];
+    const FrameHashes good = render_item(w, item, KernelPath::automatic, 2);
+
+    // No table entry: invalid, never silently accepted.
+    std::vector<std::string> p = workload::check_frame(w, item.name, good);
+    REQUIRE(p.size() == 1);
+    CHECK(p[0].find("no expected hashes") != std::string::npos);
+
+    w.expected = {{item.name, good}};
+    CHECK(workload::check_frame(w, item.name, good).empty());
+
+    uint64_t FrameHashes::*fields[] = {&FrameHashes::depth, &FrameHashes::normal,
+                                       &FrameHashes::prim_id, &FrameHashes::ao_raw,
+                                       &FrameHashes::ao};
+    const char* names[] = {"depth", "normal", "prim_id", "ao_raw", "ao"};
+    for (int i = 0; i < 5; ++i) {
+        w.expected[0].hashes = good;
+        w.expected[0].hashes.*fields[i] ^= 1u; // one bit off
+        p = workload::check_frame(w, item.name, good);
+        REQUIRE(p.size() == 1);
+        CHECK(p[0].rfind(std::string(names[i]) + " hash ", 0) == 0);
+        CHECK(p[0].find(hash_hex(good.*fields[i])) != std::string::npos);
+    }
+    // Another item's entry does not validate this one.
+    w.expected = {{w.items[1].name, good}};
+    CHECK(workload::check_frame(w, item.name, good).size() == 1);
+}
+
+// Fails whenever a change to the library (or to the workload) changes an output bit of the
+// benchmark at full size: bump the workload version and paste `ssao bench --print-hashes`.
+TEST_CASE("bench workload: the expected hashes are current", "[bench]") {
+    const workload::Workload w = workload::standard_workload();
+    REQUIRE(w.expected.size() == w.items.size());
+    const int threads = std::max(2, hardware_threads());
+    for (const workload::Item& item : w.items) {
+        INFO(item.name << " (" << w.version << ")");
+        const std::vector<std::string> p = workload::check_frame(
+            w, item.name, render_item(w, item, KernelPath::automatic, threads));
+        for (const std::string& line : p) UNSCOPED_INFO(line);
+        CHECK(p.empty());
+    }
+}

@@ -1,0 +1,7 @@
+// `ssao bench`: the machine-comparison benchmark (docs/bench-score.md).
+#pragma once
+
+namespace ssao::cli {
+int bench_command(int argc, char** argv); // argv[0] is "bench"
+void bench_usage();
+} // namespace ssao::cli

@@ -40,6 +40,7 @@ install(TARGETS ssao_build_flags EXPORT ssaoTargets)
 add_subdirectory(scenes)
 add_subdirectory(raster)
 add_subdirectory(ssao)
+add_subdirectory(reference)
 add_subdirectory(tool)
 add_subdirectory(glsl_twin)
 

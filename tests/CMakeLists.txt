@@ -12,3 +12,6 @@ target_compile_definitions(ssao_tests PRIVATE
   SSAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SSAO_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 catch_discover_tests(ssao_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+if(TARGET ssao_reference)
+  target_link_libraries(ssao_tests PRIVATE ssao_reference)
+endif()

@@ -58,10 +58,12 @@ Picture heat_panel(const FloatPlane& a, const FloatPlane& b, int factor, float h
     p.pixels.resize(size_t(p.width) * size_t(p.height));
     for (int y = 0; y < p.height; ++y)
         for (int x = 0; x < p.width; ++x)
-            p.at(x, y) = heat(block_mean(a.height(), x, y, factor, [&](int px, int py) {
-                                  return std::fabs(double(a.at(px, py)) - double(b.at(px, py)));
-                              }) /
-                              double(heat_max));
+            p.at(x, y) =
+                heat(block_mean(a.height(), x, y, factor,
+                                [&](int px, int py) {
+                                    return std::fabs(double(a.at(px, py)) - double(b.at(px, py)));
+                                }) /
+                     double(heat_max));
     return p;
 }
 

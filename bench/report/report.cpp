@@ -8,10 +8,12 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "ssao/raster/parallel.h"
@@ -64,6 +66,39 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
     std::filesystem::rename(tmp, path);
 }
 
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Involuntary context switches of the whole process (all threads): nonzero during a frame means
+// another runnable process took a CPU from us, so that frame's time measures the machine's load.
+long involuntary_switches() {
+    rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_nivcsw;
+}
+
+Timing time_frames(int runs, const std::function<const Frame&()>& frame) {
+    frame();
+    std::vector<double> tr, ts, tb, cr, cs, cb;
+    for (int attempt = 0; attempt < 4 * runs && int(tr.size()) < runs; ++attempt) {
+        const long before = involuntary_switches();
+        const Frame& f = frame();
+        const bool quiet = involuntary_switches() - before <= 1; // one tick may land on us
+        (quiet ? tr : cr).push_back(f.raster_ms);
+        (quiet ? ts : cs).push_back(f.ssao_ms);
+        (quiet ? tb : cb).push_back(f.blur_ms);
+    }
+    Timing t;
+    t.rejected = int(cr.size());
+    for (size_t i = 0; int(tr.size()) < runs && i < cr.size(); ++i, ++t.contended)
+        tr.push_back(cr[i]), ts.push_back(cs[i]), tb.push_back(cb[i]);
+    t.raster = median(tr), t.ssao = median(ts), t.blur = median(tb);
+    return t;
+}
+
 std::vector<std::string> scene_names(const Options& opt) {
     std::vector<std::string> names = opt.scenes;
     if (names.empty()) {
@@ -102,7 +137,9 @@ GBuffer gbuffer_for(const Scene& scene, const Camera& camera, int threads) {
 }
 
 // The same float expression as ssao::default_radius for the 3% rule, so the default is bit-equal.
-float radius_for(const LoadedScene& s, double fraction) { return float(fraction) * s.diagonal; }
+float radius_for(const LoadedScene& s, double fraction) {
+    return float(fraction) * s.diagonal;
+}
 
 FloatPlane converged(const GBuffer& g, const Projection& proj, const SsaoParams& params,
                      int samples, int seeds, int first_seed) {
@@ -146,6 +183,36 @@ FloatPlane raytraced(const reference::RayTracer& tracer, const Camera& camera, c
     return ao;
 }
 
+namespace {
+FloatPlane mean_of(const FloatPlane& a, const FloatPlane& b) {
+    FloatPlane m(a.width(), a.height(), 1.0f);
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            m.at(x, y) = float((double(a.at(x, y)) + double(b.at(x, y))) * 0.5);
+    return m;
+}
+} // namespace
+
+References make_references(const reference::RayTracer& tracer, const Camera& camera,
+                           const GBuffer& g, const Projection& proj, const Options& opt,
+                           const SsaoParams& params) {
+    const int half_seeds = std::max(1, opt.converged_seeds / 2);
+    const FloatPlane conv_a = converged(g, proj, params, opt.converged_samples, half_seeds, 101);
+    const FloatPlane conv_b =
+        converged(g, proj, params, opt.converged_samples, half_seeds, 101 + half_seeds);
+    const FloatPlane rt_a =
+        raytraced(tracer, camera, g, opt, params.radius, params.falloff_power, opt.rays / 2, 0);
+    const FloatPlane rt_b =
+        raytraced(tracer, camera, g, opt, params.radius, params.falloff_power, opt.rays / 2, 1);
+    References r;
+    r.conv = mean_of(conv_a, conv_b);
+    r.rt = mean_of(rt_a, rt_b);
+    r.conv_mc = reference::compare_foreground(conv_a, conv_b, g).rmse / 2.0;
+    r.rt_mc = reference::compare_foreground(rt_a, rt_b, g).rmse / 2.0;
+    progress("  reference MC RMSE: converged SSAO %.2g, ray-traced %.2g", r.conv_mc, r.rt_mc);
+    return r;
+}
+
 double single_estimate_rmse(const FloatPlane& a, const FloatPlane& b, const GBuffer& g) {
     return reference::compare_foreground(a, b, g).rmse / std::sqrt(2.0);
 }
@@ -161,10 +228,19 @@ std::string machine_description() {
     std::string load;
     std::ifstream la("/proc/loadavg");
     std::getline(la, load);
+    // The source state the figures belong to (colleagues commit while a sweep runs).
+    std::string commit = "unknown";
+    const std::string git = "git -C '" + std::string(SSAO_SOURCE_DIR) +
+                            "' describe --always --dirty --abbrev=10 2>/dev/null";
+    if (FILE* p = popen(git.c_str(), "r")) {
+        char buf[128] = {0};
+        if (std::fgets(buf, sizeof buf, p)) commit = std::string(buf, std::strcspn(buf, "\n"));
+        pclose(p);
+    }
     return fmt("%s, %d hardware threads (shared with other work; load average at start: %s), SSAO "
-               "kernel path %s",
+               "kernel path %s, source commit %s",
                cpu.c_str(), hardware_threads(), load.substr(0, 14).c_str(),
-               to_string(resolve_kernel_path(KernelPath::automatic)));
+               to_string(resolve_kernel_path(KernelPath::automatic)), commit.c_str());
 }
 
 namespace {
@@ -208,6 +284,8 @@ const char* kUsage =
     "  mc-error  Monte Carlo error of both references on one scene (--scenes NAME)\n"
     "  epsilon   the ray-offset study (self-hits, contact shadows)\n"
     "  radius    the radius-fraction study (--scenes, --fractions)\n"
+    "  refs      only fill the ray-traced reference cache for the sweep (no timing)\n"
+    "  strips    only the strip images (first --sizes entry, --preset)\n"
     "options (lists are comma-separated):\n"
     "  --meshes DIR        folder with the .view files (default ../shared/meshes)\n"
     "  --out DIR           where results go (default bench/results of the source tree)\n"
@@ -241,12 +319,15 @@ Options parse(int argc, char** argv) {
             if (i + 1 >= argc) throw Error(a + " needs a value");
             return argv[++i];
         };
-        if (a == "--meshes") o.meshes = value();
-        else if (a == "--out") o.out = value();
+        if (a == "--meshes")
+            o.meshes = value();
+        else if (a == "--out")
+            o.out = value();
         else if (a == "--cache") {
             const std::string v = value();
             o.cache = v == "none" ? std::filesystem::path() : std::filesystem::path(v);
-        } else if (a == "--scenes") o.scenes = split(value(), ',');
+        } else if (a == "--scenes")
+            o.scenes = split(value(), ',');
         else if (a == "--sizes") {
             o.sizes.clear();
             for (const std::string& s : split(value(), ',')) {
@@ -264,14 +345,17 @@ Options parse(int argc, char** argv) {
         } else if (a == "--threads") {
             o.threads.clear();
             for (const std::string& s : split(value(), ',')) o.threads.push_back(to_int(s, a));
-        } else if (a == "--runs") o.runs = to_int(value(), a);
-        else if (a == "--rays") o.rays = to_int(value(), a);
+        } else if (a == "--runs")
+            o.runs = to_int(value(), a);
+        else if (a == "--rays")
+            o.rays = to_int(value(), a);
         else if (a == "--converged") {
             const std::string v = value();
             const auto x = v.find('x');
             o.converged_samples = to_int(v.substr(0, x), a);
             o.converged_seeds = x == std::string::npos ? 1 : to_int(v.substr(x + 1), a);
-        } else if (a == "--radius") o.radius_fraction = to_double(value(), a);
+        } else if (a == "--radius")
+            o.radius_fraction = to_double(value(), a);
         else if (a == "--preset") {
             const auto parts = split(value(), ',');
             if (parts.size() != 2) throw Error("--preset needs SAMPLES,BLUR");
@@ -286,9 +370,12 @@ Options parse(int argc, char** argv) {
         } else if (a == "--ray-counts") {
             o.ray_counts.clear();
             for (const std::string& s : split(value(), ',')) o.ray_counts.push_back(to_int(s, a));
-        } else if (a == "--pin-cpu") o.pin_cpu = to_int(value(), a);
-        else if (a == "--no-plots") o.plots = false;
-        else throw Error("unknown option '" + a + "'\n" + kUsage);
+        } else if (a == "--pin-cpu")
+            o.pin_cpu = to_int(value(), a);
+        else if (a == "--no-plots")
+            o.plots = false;
+        else
+            throw Error("unknown option '" + a + "'\n" + kUsage);
     }
     if (o.runs < 1) throw Error("--runs must be >= 1");
     if (o.converged_seeds < 1) throw Error("--converged needs at least one seed");
@@ -312,6 +399,8 @@ int main(int argc, char** argv) {
         if (cmd == "mc-error") return run_mc_error(opt);
         if (cmd == "epsilon") return run_epsilon(opt);
         if (cmd == "radius") return run_radius(opt);
+        if (cmd == "refs") return run_refs(opt);
+        if (cmd == "strips") return run_strips(opt);
         std::fprintf(stderr, "unknown command '%s'\n%s", cmd.c_str(), kUsage);
         return 2;
     } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,27 +14,27 @@
 namespace ssao::report {
 
 struct Options {
-    std::filesystem::path meshes;        // folder of .view files
-    std::filesystem::path out;           // bench/results
-    std::filesystem::path cache;         // ray-traced reference cache ("" = none)
-    std::vector<std::string> scenes;     // .view stems; empty = every .view in `meshes`
+    std::filesystem::path meshes;    // folder of .view files
+    std::filesystem::path out;       // bench/results
+    std::filesystem::path cache;     // ray-traced reference cache ("" = none)
+    std::vector<std::string> scenes; // .view stems; empty = every .view in `meshes`
     std::vector<std::pair<int, int>> sizes{{1280, 720}, {1920, 1080}};
     std::vector<int> samples{4, 8, 16, 32, 64};
     std::vector<BlurMode> blurs{BlurMode::none, BlurMode::box, BlurMode::depth};
     std::vector<int> threads{1, 2};
-    int runs = 7;                        // timed frames per configuration (median)
-    int rays = 512;                      // rays per pixel of the ray-traced reference
-    int converged_samples = 4096;        // kernel size of the converged SSAO
-    int converged_seeds = 4;             // converged SSAO = mean of this many seeds
-    double radius_fraction = 0.03;       // R = fraction * bounding-box diagonal
-    int preset_samples = 16;             // "ours at the default" in the strips
+    int runs = 7;                  // timed frames per configuration (median)
+    int rays = 512;                // rays per pixel of the ray-traced reference
+    int converged_samples = 4096;  // kernel size of the converged SSAO
+    int converged_seeds = 4;       // converged SSAO = mean of this many seeds
+    double radius_fraction = 0.03; // R = fraction * bounding-box diagonal
+    int preset_samples = 16;       // "ours at the default" in the strips
     BlurMode preset_blur = BlurMode::box;
     std::vector<double> fractions{0.01, 0.02, 0.03, 0.05, 0.08}; // radius study
-    std::vector<double> offsets;         // epsilon study (ulps); empty = built-in list
-    std::vector<int> ray_counts;         // mc-error study; empty = built-in list
-    int pin_cpu = 0;                     // CPU for 1-thread timings (-1: no pinning)
-    bool plots = true;                   // run gnuplot after the sweep
-    std::string command_line;            // as typed, for the Markdown
+    std::vector<double> offsets; // epsilon study (ulps); empty = built-in list
+    std::vector<int> ray_counts; // mc-error study; empty = built-in list
+    int pin_cpu = 0;             // CPU for 1-thread timings (-1: no pinning)
+    bool plots = true;           // run gnuplot after the sweep
+    std::string command_line;    // as typed, for the Markdown
 };
 
 struct LoadedScene {
@@ -60,9 +61,31 @@ FloatPlane raytraced(const reference::RayTracer& tracer, const Camera& camera, c
                      const Options& opt, float radius, int falloff_power, int rays,
                      uint32_t scramble = 0);
 
+// Both references of one frame, each the mean of two independent halves a, b (converged SSAO:
+// two disjoint sets of opt.converged_seeds / 2 seeds; ray-traced: Owen scrambles 0 and 1 of
+// opt.rays / 2 rays), whose difference measures its own Monte Carlo error at no extra cost:
+// RMSE(mean) = RMS(a - b) / 2 (the *_mc fields).
+struct References {
+    FloatPlane conv, rt;
+    double conv_mc = 0, rt_mc = 0;
+};
+References make_references(const reference::RayTracer& tracer, const Camera& camera,
+                           const GBuffer& g, const Projection& proj, const Options& opt,
+                           const SsaoParams& params);
+
 // Root mean square of (a - b) over foreground pixels, divided by sqrt(2): the RMSE of one of two
 // independent, unbiased estimates.
 double single_estimate_rmse(const FloatPlane& a, const FloatPlane& b, const GBuffer& g);
+
+// Timed frames: one warm-up, then `runs` frames during which no other process preempted ours
+// (involuntary context switches <= 1), at most 4 x runs attempts; if the machine never goes quiet
+// the preempted frames fill up and are counted as `contended`. Medians per pass.
+struct Timing {
+    double raster = 0, ssao = 0, blur = 0;
+    int rejected = 0, contended = 0;
+};
+Timing time_frames(int runs, const std::function<const Frame&()>& frame);
+double median(std::vector<double> v);
 
 // Machine and run description for the Markdown headers.
 std::string machine_description();
@@ -76,5 +99,7 @@ int run_sweep(const Options& opt);
 int run_mc_error(const Options& opt);
 int run_epsilon(const Options& opt);
 int run_radius(const Options& opt);
+int run_refs(const Options& opt);
+int run_strips(const Options& opt);
 
 } // namespace ssao::report

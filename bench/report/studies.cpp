@@ -36,8 +36,8 @@ std::string header(const Options& opt, const char* title) {
 int run_mc_error(const Options& opt) {
     const std::string name = opt.scenes.empty() ? "sponza" : opt.scenes.front();
     const auto [w, h] = opt.sizes.front();
-    const std::vector<int> counts = opt.ray_counts.empty() ? std::vector<int>{64, 256, 1024}
-                                                           : opt.ray_counts;
+    const std::vector<int> counts =
+        opt.ray_counts.empty() ? std::vector<int>{64, 256, 1024} : opt.ray_counts;
     const LoadedScene s = load(opt, name);
     const reference::RayTracer tracer(s.scene.mesh, hardware_threads());
     const Camera cam = sized(s.scene.camera, w, h);
@@ -103,10 +103,9 @@ int run_epsilon(const Options& opt) {
         opt.scenes.empty() ? std::vector<std::string>{"CornellBox-Original", "bun_zipper", "sponza"}
                            : opt.scenes;
     const std::vector<double> offsets =
-        opt.offsets.empty()
-            ? std::vector<double>{0, 0.25, 1, 4, 16, 64, 256, 1024, 4096, 16384, 65536, 262144,
-                                  1048576}
-            : opt.offsets;
+        opt.offsets.empty() ? std::vector<double>{0,    0.25, 1,     4,     16,     64,     256,
+                                                  1024, 4096, 16384, 65536, 262144, 1048576}
+                            : opt.offsets;
     const int rays = 64, w = 640, h = 360;
     std::string md = header(opt, "Ray offset study");
     md += fmt("Binary obscurance, %d rays per pixel (the same directions at every offset), "
@@ -142,7 +141,8 @@ int run_epsilon(const Options& opt) {
             for (int x = 0; x < w; ++x) {
                 reference::SurfacePoint sp;
                 if (!reference::surface_point(s.scene.mesh, cam, g, x, y, sp)) continue;
-                const glm::dvec4 n = inv_view * glm::dvec4(g.nx.at(x, y), g.ny.at(x, y), g.nz.at(x, y), 0.0);
+                const glm::dvec4 n =
+                    inv_view * glm::dvec4(g.nx.at(x, y), g.ny.at(x, y), g.nz.at(x, y), 0.0);
                 const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
                 const double c = std::fabs(n.x * sp.n[0] + n.y * sp.n[1] + n.z * sp.n[2]) / len;
                 ++fg;
@@ -153,8 +153,8 @@ int run_epsilon(const Options& opt) {
         md += fmt("## %s\n\nShading (G-buffer) normal against geometric normal: %.2f%% of the "
                   "foreground pixels differ by more than 5 degrees, %.2f%% by more than 15, %.2f%% "
                   "by more than 30.\n\n",
-                  name.c_str(), 100.0 * double(over5) / double(fg), 100.0 * double(over15) / double(fg),
-                  100.0 * double(over30) / double(fg));
+                  name.c_str(), 100.0 * double(over5) / double(fg),
+                  100.0 * double(over15) / double(fg), 100.0 * double(over30) / double(fg));
         md += fmt("Max |coordinate| %g, R = %g.\n\n| k (ulps) | epsilon at max |coord| | "
                   "epsilon / R | self-hit rays | pixels changed | mean abs dAO | occlusion "
                   "change |\n|---|---|---|---|---|---|---|\n",
@@ -179,12 +179,13 @@ int run_epsilon(const Options& opt) {
                       100.0 * (mean_occlusion(ao, g) / occ0 - 1.0));
             progress("%s k=%g: self-hits %llu of %llu rays", name.c_str(), k,
                      (unsigned long long)st.self_hits, (unsigned long long)st.rays);
-            if (k == 0 || k == reference::kOffsetUlps || k == offsets.back()) shown.push_back(std::move(ao));
+            if (k == 0 || k == reference::kOffsetUlps || k == offsets.back())
+                shown.push_back(std::move(ao));
         }
         md += "\n";
         if (shown.size() == 3) {
             std::vector<Picture> panels;
-            for (const FloatPlane& ao : shown) panels.push_back(grey_panel(ao, 1));
+            for (const FloatPlane& ao : shown) panels.push_back(grey_panel(ao, 2)); // small PNGs
             write_png(opt.out / "epsilon" / ("epsilon_" + name + ".png"), hstack(panels, 4));
             md += fmt("![offsets 0, %g and %g ulps](epsilon/epsilon_%s.png)\n\n",
                       reference::kOffsetUlps, offsets.back(), name.c_str());
@@ -204,10 +205,14 @@ int run_radius(const Options& opt) {
     const int threads = *std::max_element(opt.threads.begin(), opt.threads.end());
     std::string md = header(opt, "Radius study");
     md += fmt("%dx%d, %d threads, median of %d frames. References at each radius: ray-traced "
-              "(%d rays, falloff p = 1) and converged SSAO (%d samples x %d seeds). `occlusion`: "
+              "(%d rays as two scrambles, falloff p = 1) and converged SSAO (%d samples x %d "
+              "seeds). `occlusion`: "
               "mean 1 - AO of the ray-traced reference (how visible the effect is); `rel. "
               "accuracy` = accuracy RMSE / occlusion.\n\n",
               w, h, threads, opt.runs, opt.rays, opt.converged_samples, opt.converged_seeds);
+    std::string md_mc = "\n## The references' own Monte Carlo error (RMSE of the mean of two "
+                        "halves)\n\n| scene | fraction | converged SSAO | ray-traced |\n"
+                        "|---|---|---|---|\n";
     std::string csv = "scene,fraction,radius,samples,blur,ssao_ms,blur_ms,occlusion,conv_rmse,"
                       "conv_p99,rt_rmse,rt_mae,rt_p99,rt_bias\n";
     for (const std::string& name : names) {
@@ -223,24 +228,22 @@ int run_radius(const Options& opt) {
         for (double f : opt.fractions) {
             SsaoParams base;
             base.radius = radius_for(s, f);
-            const FloatPlane conv =
-                converged(g, proj, base, opt.converged_samples, opt.converged_seeds);
-            const FloatPlane rt = raytraced(tracer, cam, g, opt, base.radius, base.falloff_power, opt.rays);
+            const References refs = make_references(tracer, cam, g, proj, opt, base);
+            const FloatPlane &conv = refs.conv, &rt = refs.rt;
             const double occ = mean_occlusion(rt, g);
+            md_mc +=
+                fmt("| %s | %.3g | %.2e | %.2e |\n", name.c_str(), f, refs.conv_mc, refs.rt_mc);
             for (int n : opt.samples)
                 for (BlurMode b : opt.blurs) {
                     SsaoParams p = base;
                     p.samples = n;
                     p.blur = b;
-                    std::vector<double> ts, tb;
-                    Frame fr = render_frame(s.scene.mesh, cam, p, KernelPath::automatic, threads);
-                    for (int run = 0; run < opt.runs; ++run) {
+                    Frame fr;
+                    const Timing tm = time_frames(opt.runs, [&]() -> const Frame& {
                         fr = render_frame(s.scene.mesh, cam, p, KernelPath::automatic, threads);
-                        ts.push_back(fr.ssao_ms), tb.push_back(fr.blur_ms);
-                    }
-                    std::sort(ts.begin(), ts.end());
-                    std::sort(tb.begin(), tb.end());
-                    const double sm = ts[ts.size() / 2], bm = tb[tb.size() / 2];
+                        return fr;
+                    });
+                    const double sm = tm.ssao, bm = tm.blur;
                     const reference::ErrorStats ec = reference::compare_foreground(fr.ao, conv, g);
                     const reference::ErrorStats er = reference::compare_foreground(fr.ao, rt, g);
                     md += fmt("| %.3g | %.4g | %d | %s | %.2f | %.4f | %.4f | %.4f | %.4f | %+.4f "
@@ -253,12 +256,12 @@ int run_radius(const Options& opt) {
                     progress("%s f=%g %d samples %s: %.2f ms, grain %.4f, accuracy %.4f",
                              name.c_str(), f, n, to_string(b), sm + bm, ec.rmse, er.rmse);
                 }
-            write_text(opt.out / "radius.md", md);
+            write_text(opt.out / "radius.md", md + md_mc);
             write_text(opt.out / "radius.csv", csv);
         }
         md += "\n";
     }
-    write_text(opt.out / "radius.md", md);
+    write_text(opt.out / "radius.md", md + md_mc);
     progress("wrote %s", (opt.out / "radius.md").c_str());
     return 0;
 }

@@ -177,6 +177,8 @@ struct GlRenderer::State {
         set_uniform(program, "u_radius", params.radius);
         set_uniform(program, "u_inv_radius", 1.0f / params.radius);
         set_uniform(program, "u_bias_eye", params.bias * params.radius);
+        glProgramUniform2f(program, glGetUniformLocation(program, "u_two_over_size"),
+                           2.0f / float(in.width), 2.0f / float(in.height));
         set_uniform(program, "u_falloff_power", params.falloff_power);
         set_uniform(program, "u_noise_size", params.noise_size);
         set_uniform(program, "u_hemisphere", params.hemisphere ? 1 : 0);

@@ -10,7 +10,7 @@
 //   uniform block 0 SsaoKernel make_sample_kernel(), std140: one vec4 (xyz, 0) per sample
 // and writes the raw AO to an R32F target at location 0. Uniforms: ssao::Projection's fields and
 // the ssao::SsaoParams values as compute_ao passes them (inv_radius = 1 / radius,
-// bias_eye = bias * radius, computed on the host in float).
+// bias_eye = bias * radius, two_over_size = 2 / size, computed on the host in float).
 //
 // Textures are read with texelFetch only: no filtering, no normalized-coordinate rounding, and the
 // texel of a sample is floor(uv * size) as on the CPU. Every float is precise: no FMA contraction
@@ -32,6 +32,7 @@ layout(std140, binding = 0) uniform SsaoKernel {
 uniform float u_p00, u_p11;                // P[0][0], P[1][1]
 uniform float u_inv_p00, u_inv_p11;        // 1 / P[0][0], 1 / P[1][1]
 uniform float u_inv_p32, u_p22_over_p32;   // 1 / P[3][2], P[2][2] / P[3][2]
+uniform vec2 u_two_over_size;             // 2 / width, 2 / height: texel centre -> NDC
 uniform float u_radius, u_inv_radius, u_bias_eye;
 uniform int u_falloff_power;               // 0..8
 uniform int u_noise_size;                  // 1..64
@@ -127,8 +128,8 @@ void main() {
 
         // Step 5's reconstruction: the occluder's eye position from B and its own texel centre, so
         // that on a plane it lies exactly on the plane.
-        precise float ox = (tex_x + 0.5) / float(size.x) * 2.0 - 1.0;
-        precise float oy = (tex_y + 0.5) / float(size.y) * 2.0 - 1.0;
+        precise float ox = (tex_x + 0.5) * u_two_over_size.x - 1.0;
+        precise float oy = (tex_y + 0.5) * u_two_over_size.y - 1.0;
         precise vec3 o = reconstruct_eye_position(ox, oy, occluder_depth * 2.0 - 1.0);
         precise vec3 d = o - p;
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <sched.h>
+#include <sys/resource.h>
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -55,7 +56,7 @@ constexpr int kExitInvalid = 4;
 struct Repeats {
     int warmup, timed;
 };
-constexpr Repeats kFull{2, 15}, kQuick{1, 5};
+constexpr Repeats kFull{2, 15}, kQuick{1, 3};
 
 struct BenchOptions {
     int threads = 0; // multi-thread count; 0 = all cores
@@ -289,6 +290,14 @@ std::vector<double> load_average() {
     double a = 0, b = 0, c = 0;
     if (!(in >> a >> b >> c)) return {};
     return {a, b, c};
+}
+
+// CPU seconds (user + system) this process has used so far.
+double cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 std::string utc_now() {
@@ -553,7 +562,7 @@ int bench_command(int argc, char** argv) {
 
     const std::string date = utc_now();
     const std::vector<double> load_start = load_average();
-    const double t0 = now_s();
+    const double t0 = now_s(), cpu0 = cpu_seconds();
     int frames = 0;
     for (const Workload& w : workloads) frames += frames_of(w, rep);
     Progress progress(frames);
@@ -561,7 +570,7 @@ int bench_command(int argc, char** argv) {
     for (Workload& w : workloads)
         results.push_back(run_workload(std::move(w), threads_mt, o.kernel, rep, progress));
     progress.finish();
-    const double wall_s = now_s() - t0;
+    const double wall_s = now_s() - t0, cpu_s = cpu_seconds() - cpu0;
     const std::vector<double> load_end = load_average();
 
     bool valid = true;
@@ -590,6 +599,7 @@ int bench_command(int argc, char** argv) {
              "of the items' median frame_ms (as printed, in ms), rounded to 0.1; scaling = "
              "multi_thread / single_thread, rounded to 0.01\"";
         s += ",\n \"date_utc\": " + jstr(date) + ", \"wall_s\": " + jnum(wall_s, 1) +
+             ", \"cpu_s\": " + jnum(cpu_s, 1) +
              ", \"load_average\": {\"start\": " + jload(load_start) +
              ", \"end\": " + jload(load_end) + "}";
         s += ",\n \"machine\": {\"cpu_model\": " + jstr(cpu_model()) +
@@ -614,9 +624,10 @@ int bench_command(int argc, char** argv) {
                     SSAO_VERSION, o.quick ? " --quick" : "", cpu_model().c_str(),
                     hardware_threads(), to_string(path), SSAO_BENCH_COMPILER_ID,
                     SSAO_BENCH_COMPILER_VERSION, SSAO_BENCH_BUILD_TYPE, compiler_flags().c_str());
-        std::printf("%d warm-up + %d timed frames per item and thread count; every frame checked; "
-                    "%.1f s\n",
-                    rep.warmup, rep.timed, wall_s);
+        std::printf("%d warm-up + %d timed frames per item and thread count, every frame "
+                    "checked; %.1f s wall, %.1f s CPU; load average %.2f before, %.2f after\n",
+                    rep.warmup, rep.timed, wall_s, cpu_s, load_start.empty() ? 0.0 : load_start[0],
+                    load_end.empty() ? 0.0 : load_end[0]);
         for (const Result& r : results) print_summary(r, threads_mt);
         if (valid)
             std::printf("\nVALID: every frame matched the workload's expected hashes.\n");

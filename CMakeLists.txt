@@ -17,6 +17,8 @@ option(SSAO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" 
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+# ssao_add_golden_test(): installed for consumers (see the end), and used by tests/golden/.
+include(cmake/ssaoGolden.cmake)
 
 # Dependencies: all from Debian 12 packages (see README "Dependencies").
 find_package(glm CONFIG REQUIRED)
@@ -61,3 +63,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ssaoConfigVersion.c
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ssaoConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/ssaoConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ssao)
+install(FILES cmake/ssaoGolden.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ssao)

@@ -11,3 +11,14 @@ stage "g++ Release build + full test suite"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+stage "installed package + example consumer (tests/consumer: find_package, in-memory API, goldens)"
+# cmake --install to a scratch prefix, then tests/consumer configured against it alone.
+rm -rf build/consumer build/consumer-prefix
+cmake --install build --prefix build/consumer-prefix >/dev/null
+cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$PWD/build/consumer-prefix" >/dev/null
+cmake --build build/consumer -j"$jobs"
+ctest --test-dir build/consumer --output-on-failure
+
+stage "determinism matrix: g++ -O2, g++ -O3 -march=native, clang++ -O2 (scripts/determinism-matrix.sh)"
+bash scripts/determinism-matrix.sh

@@ -1,6 +1,6 @@
 # The command-line tool `ssao`: subcommands on top of the three libraries. Image files are written
 # here, at the edge, through OpenImageIO.
-add_library(ssao_io STATIC image_io.cpp cli_args.cpp)
+add_library(ssao_io STATIC image_io.cpp cli_args.cpp check_command.cpp)
 target_include_directories(ssao_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssao_io PUBLIC ssao::ssao PkgConfig::OIIO PRIVATE ssao_build_flags)
 
@@ -28,3 +28,10 @@ set_property(SOURCE bench_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   SSAO_BENCH_BUILD_TYPE="$<CONFIG>"
   SSAO_BENCH_CXX_FLAGS="${_ssao_bench_flags}"
   SSAO_SHARED_DIR="${SSAO_BENCH_SHARED_DIR}")
+
+# The golden suite (tests/golden/): it links ssao_io and tests this tool's --check. This folder is
+# added before the top level enables testing, so it enables testing itself (else ctest skips it).
+if(SSAO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/golden ${CMAKE_CURRENT_BINARY_DIR}/golden)
+endif()

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "check_command.h"
 #include "cli_args.h"
 #include "commands.h"
 #include "image_io.h"
@@ -27,6 +29,8 @@ struct RenderOptions {
     bool radius_set = false;
     SsaoParams params;
     KernelPath kernel = KernelPath::automatic;
+    std::string check;              // --check GOLDEN_PREFIX
+    std::optional<float> tolerance; // --tolerance T; empty: bit-exact
 };
 
 double median(std::vector<double> v) {
@@ -113,6 +117,10 @@ RenderOptions parse(int argc, char** argv) {
             o.params.blur_size = parse_int(arg, a.value(arg), 0, 64);
         else if (arg == "--kernel")
             o.kernel = parse_kernel_path(a.value(arg));
+        else if (arg == "--check")
+            o.check = a.value(arg);
+        else if (arg == "--tolerance")
+            o.tolerance = parse_float(arg, a.value(arg), 0.0f, 1e30f);
         else if (!arg.empty() && arg[0] == '-')
             throw Error("render: unknown option " + arg);
         else if (o.file.empty())
@@ -121,6 +129,7 @@ RenderOptions parse(int argc, char** argv) {
             throw Error("render: more than one FILE given ('" + o.file + "', '" + arg + "')");
     }
     if (o.file.empty()) throw Error("render: no FILE given (try ssao render --help)");
+    if (o.tolerance && o.check.empty()) throw Error("render: --tolerance needs --check");
     return o;
 }
 
@@ -147,7 +156,12 @@ void render_usage() {
         "  --no-hemisphere         sphere kernel reflected by the random vector (no normals)\n"
         "  --blur none|box|depth   blur after SSAO (default box)\n"
         "  --blur-size N           blur box side (default: the noise size)\n"
-        "  --kernel scalar|sse|avx2|avx512|auto   SIMD path (default auto: the widest here)\n");
+        "  --kernel scalar|sse|avx2|avx512|auto   SIMD path (default auto: the widest here)\n"
+        "  --check GOLDEN_PREFIX   compare each buffer with GOLDEN_PREFIX.<buffer>.exr where it\n"
+        "                          exists (depth, normal, ao_raw, ao), every float bit; write\n"
+        "                          PREFIX.<buffer>.diff.exr per mismatch; exit 4 on a mismatch\n"
+        "                          or when none of those files exists\n"
+        "  --tolerance T           with --check: accept |actual - golden| <= T per value\n");
 }
 
 int render_command(int argc, char** argv) {
@@ -160,6 +174,7 @@ int render_command(int argc, char** argv) {
     validate(o.params);
     const int threads = o.threads ? o.threads : hardware_threads();
     const std::string prefix = o.out.empty() ? scene.name : o.out;
+    if (!o.check.empty()) golden::refuse_golden_overwrite(o.check, prefix);
 
     std::vector<double> raster_ms, ssao_ms, blur_ms, total_ms;
     Frame frame;
@@ -218,7 +233,7 @@ int render_command(int argc, char** argv) {
         std::printf("wrote %s.{depth,normal,ao_raw,ao}.exr and %s.{ao,shaded}.png\n",
                     prefix.c_str(), prefix.c_str());
     }
-    return 0;
+    return o.check.empty() ? 0 : golden::check_frame(frame, o.check, prefix, o.tolerance);
 }
 
 } // namespace ssao::cli

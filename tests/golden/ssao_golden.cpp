@@ -1,0 +1,845 @@
+// ssao_golden: the project's own golden tests. Renders every case of the table below with its
+// pinned SSAO parameters and compares the project hash of each raw buffer with
+// tests/golden/expected.txt. `--update` (scripts/update-golden.sh) is the only way that file and
+// the preview PNGs beside it change. Usage: ssao_golden --help.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "check_command.h"
+#include "cli_args.h"
+#include "golden_check.h"
+#include "image_io.h"
+#include "ssao/ao/pipeline.h"
+#include "ssao/raster/parallel.h"
+#include "ssao/scenes/scene.h"
+
+namespace fs = std::filesystem;
+using namespace ssao;
+using namespace ssao::golden;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// The cases. Every SSAO parameter is pinned here, never taken from the tool's defaults, so that a
+// change of a default cannot change (or silently re-bless) a golden.
+
+struct Case {
+    std::string name;
+    std::string source; // "shared/..." is ../shared beside the checkout, anything else the repo
+    int width, height;
+    SsaoParams params; // blur = box; the depth blur runs on the same raw AO
+    bool reduced;      // in the reduced set that the extra matrix builds run
+};
+
+SsaoParams pin(int samples, float radius, float bias, int falloff_power, int noise_size,
+               uint64_t seed, bool hemisphere, int blur_size, float blur_depth_tolerance) {
+    SsaoParams p;
+    // A structured binding names every field: when SsaoParams gains or loses one, this stops
+    // compiling, so that no new parameter can enter the goldens at a default nobody chose here.
+    auto& [p_samples, p_radius, p_bias, p_falloff, p_noise, p_seed, p_hemisphere, p_blur,
+           p_blur_size, p_tolerance] = p;
+    p_samples = samples;
+    p_radius = radius;
+    p_bias = bias;
+    p_falloff = falloff_power;
+    p_noise = noise_size;
+    p_seed = seed;
+    p_hemisphere = hemisphere;
+    p_blur = BlurMode::box;
+    p_blur_size = blur_size;
+    p_tolerance = blur_depth_tolerance;
+    return p;
+}
+
+// Radii are 5 to 10 % of each scene's bounding-box diagonal (the tool's default is 3 %), so that
+// the occlusion reads in the small previews and few values are exactly 1; the other parameters vary
+// from case to case so that every kernel branch (hemisphere and sphere kernels, binary and
+// power falloffs, odd noise and blur sizes, odd image sizes for the SIMD tails) is pinned.
+const std::vector<Case>& all_cases() {
+    static const std::vector<Case> cases = {
+        {"sponza", "shared/meshes/sponza.view", 640, 360,
+         pin(16, 2.0f, 0.02f, 1, 4, 1, true, 4, 0.05f), false},
+        {"bun_zipper", "shared/meshes/bun_zipper.view", 640, 360,
+         pin(24, 0.015f, 0.03f, 2, 4, 7, true, 0, 0.05f), false},
+        {"CornellBox-Original", "shared/meshes/CornellBox-Original.view", 640, 360,
+         pin(32, 0.25f, 0.01f, 0, 5, 3, false, 5, 0.1f), true},
+        {"ogre", "shared/meshes/ogre.view", 640, 360, pin(12, 3.0f, 0.02f, 1, 4, 2, true, 3, 0.02f),
+         false},
+        {"teapot", "shared/meshes/teapot.view", 640, 360,
+         pin(16, 0.8f, 0.05f, 3, 8, 11, true, 8, 0.05f), true},
+        // The full 1280x720 once: the bundled default scene at its own size.
+        {"default", "scenes/data/default.scene", 1280, 720,
+         pin(16, 1.0f, 0.02f, 1, 4, 1, true, 4, 0.05f), false},
+        {"builtin_stairs", "tests/golden/views/stairs.view", 333, 187,
+         pin(16, 0.25f, 0.02f, 1, 4, 5, true, 4, 0.05f), true},
+        {"builtin_box_inside", "tests/golden/views/box_inside.view", 320, 180,
+         pin(20, 0.2f, 0.02f, 2, 6, 9, false, 6, 0.05f), true},
+    };
+    return cases;
+}
+
+fs::path source_dir() {
+    return SSAO_SOURCE_DIR;
+}
+fs::path shared_dir() {
+    if (const char* env = std::getenv("SSAO_SHARED_DIR")) return env;
+    return SSAO_SHARED_DIR;
+}
+fs::path resolve(const std::string& source) {
+    const std::string shared = "shared/";
+    if (source.compare(0, shared.size(), shared) == 0)
+        return shared_dir() / source.substr(shared.size());
+    return source_dir() / source;
+}
+
+std::string params_text(const SsaoParams& p) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "samples=%d radius=%.9g bias=%.9g falloff_power=%d noise_size=%d seed=%llu "
+                  "hemisphere=%s blur_size=%d blur_depth_tolerance=%.9g",
+                  p.samples, double(p.radius), double(p.bias), p.falloff_power, p.noise_size,
+                  (unsigned long long)p.seed, p.hemisphere ? "true" : "false", p.blur_size,
+                  double(p.blur_depth_tolerance));
+    return buf;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rendering one case in one cell of the matrix.
+
+struct Cell {
+    int threads;
+    KernelPath kernel;
+    std::string name() const {
+        return std::string(to_string(kernel)) + "-t" + std::to_string(threads);
+    }
+};
+const Cell kReferenceCell{1, KernelPath::scalar};
+
+// One buffer: float channels, or the primitive ids.
+struct Buffer {
+    std::string name;
+    const FloatPlane* channels[3] = {nullptr, nullptr, nullptr};
+    int count = 0;
+    const Plane<uint32_t>* ids = nullptr;
+    uint64_t hash() const { return ids ? hash_plane(*ids) : hash_planes(channels, count); }
+};
+
+struct Render {
+    Camera camera;
+    Frame frame;
+    FloatPlane ao_depth;
+    std::vector<Buffer> buffers() const {
+        std::vector<Buffer> b(6);
+        b[0].name = "depth", b[0].channels[0] = &frame.gbuffer.depth, b[0].count = 1;
+        b[1].name = "normal", b[1].count = 3;
+        b[1].channels[0] = &frame.gbuffer.nx, b[1].channels[1] = &frame.gbuffer.ny;
+        b[1].channels[2] = &frame.gbuffer.nz;
+        b[2].name = "prim_id", b[2].ids = &frame.gbuffer.prim_id;
+        b[3].name = "ao_raw", b[3].channels[0] = &frame.ao_raw, b[3].count = 1;
+        b[4].name = "ao_box", b[4].channels[0] = &frame.ao, b[4].count = 1;
+        b[5].name = "ao_depth", b[5].channels[0] = &ao_depth, b[5].count = 1;
+        return b;
+    }
+};
+
+Render render(const Scene& scene, const Case& c, const Cell& cell) {
+    Render r;
+    r.camera = scene.camera;
+    r.camera.width = c.width;
+    r.camera.height = c.height;
+    r.frame = render_frame(scene.mesh, r.camera, c.params, cell.kernel, cell.threads);
+    SsaoParams depth_blur = c.params;
+    depth_blur.blur = BlurMode::depth;
+    r.ao_depth =
+        blur_ao(r.frame.ao_raw, r.frame.gbuffer, make_projection(projection_matrix(r.camera)),
+                depth_blur, r.frame.path, cell.threads);
+    return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The expectation file: "case NAME" then "  key value" lines; '#' lines are comments.
+
+using Entry = std::map<std::string, std::string>;
+using Expectations = std::map<std::string, Entry>;
+
+const char* const kHeader =
+    "# Golden expectations of tests/golden/ssao_golden.cpp: for every case its inputs and the\n"
+    "# project hash (README, \"hash\") of each raw buffer: depth, normal (x, y, z), prim_id,\n"
+    "# raw AO, AO after the box blur and after the depth-aware blur. Every thread count, SIMD\n"
+    "# path and supported compiler must give exactly these. Written by scripts/update-golden.sh\n"
+    "# (ssao_golden --update); review its diff, never edit by hand.\n";
+
+Entry entry_of(const Case& c, const Render& r) {
+    Entry e;
+    e["source"] = c.source;
+    e["size"] = std::to_string(c.width) + "x" + std::to_string(c.height);
+    e["params"] = params_text(c.params);
+    for (const Buffer& b : r.buffers()) e[b.name] = hash_hex(b.hash());
+    return e;
+}
+
+const char* const kKeyOrder[] = {"source",  "size",   "params", "depth",   "normal",
+                                 "prim_id", "ao_raw", "ao_box", "ao_depth"};
+
+std::string expectations_text(const std::vector<std::pair<std::string, Entry>>& entries) {
+    std::string s = kHeader;
+    for (const auto& [name, e] : entries) {
+        s += "\ncase " + name + "\n";
+        for (const char* k : kKeyOrder) {
+            std::string key = k;
+            key.resize(9, ' ');
+            s += "  " + key + e.at(k) + "\n";
+        }
+    }
+    return s;
+}
+
+Expectations read_expectations(const fs::path& path) {
+    std::ifstream in(path);
+    if (!in) throw Error("cannot read " + path.string() + " (run scripts/update-golden.sh)");
+    Expectations x;
+    Entry* current = nullptr;
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream ls(line);
+        std::string key, value;
+        ls >> key;
+        std::getline(ls >> std::ws, value);
+        if (line.compare(0, 5, "case ") == 0) {
+            if (x.count(value))
+                throw Error(path.string() + ":" + std::to_string(n) + ": case " + value + " twice");
+            current = &x[value];
+        } else if (current && line[0] == ' ' && !key.empty()) {
+            (*current)[key] = value;
+        } else {
+            throw Error(path.string() + ":" + std::to_string(n) + ": unexpected line '" + line +
+                        "'");
+        }
+    }
+    return x;
+}
+
+void write_file_atomically(const fs::path& path, const std::string& text) {
+    const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        if (!out.flush()) throw Error("cannot write " + tmp.string());
+    }
+    fs::rename(tmp, path);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Previews: small 8-bit PNGs to look at. Each preview pixel is the mean of an F x F block of a
+// per-pixel visualization (summed in double in a fixed order, so the bytes are reproducible);
+// F brings the width down to at most 160. Also the coarse fallback when a failure has no exact
+// expected buffer to compare with.
+
+struct Preview {
+    int width = 0, height = 0, channels = 0, factor = 1;
+    std::vector<unsigned char> pixels; // top row first, channels interleaved
+};
+
+Preview make_preview(const Buffer& b, const Camera& cam) {
+    const int w = b.ids ? b.ids->width() : b.channels[0]->width();
+    const int h = b.ids ? b.ids->height() : b.channels[0]->height();
+    Preview p;
+    p.factor = (w + 159) / 160;
+    p.width = (w + p.factor - 1) / p.factor;
+    p.height = (h + p.factor - 1) / p.factor;
+    p.channels = b.count;
+    // Depth: linear eye depth (GL window depth to eye z), near = white, far = dark, normalized
+    // over the foreground; the background is black.
+    const double n = cam.near, f = cam.far;
+    auto eye_z = [&](double d) { return 2.0 * n * f / (f + n - (2.0 * d - 1.0) * (f - n)); };
+    double zmin = 1e300, zmax = -1e300;
+    if (b.name == "depth")
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                if (const float d = b.channels[0]->at(x, y); d < 1.0f) {
+                    zmin = std::min(zmin, eye_z(d));
+                    zmax = std::max(zmax, eye_z(d));
+                }
+    auto visual = [&](int c, int x, int row) -> double {
+        const float v = b.channels[c]->at(x, row);
+        double u;
+        if (b.name == "depth")
+            u = v < 1.0f ? 1.0 - 0.8 * (eye_z(v) - zmin) / std::max(zmax - zmin, 1e-30) : 0.0;
+        else if (b.name == "normal")
+            u = 0.5 * double(v) + 0.5;
+        else
+            u = v;
+        return u > 0.0 ? (u < 1.0 ? u : 1.0) : 0.0; // NaN maps to 0
+    };
+    p.pixels.resize(size_t(p.width) * p.height * p.channels);
+    for (int py = 0; py < p.height; ++py)
+        for (int px = 0; px < p.width; ++px)
+            for (int c = 0; c < p.channels; ++c) {
+                double sum = 0;
+                int count = 0;
+                for (int y = py * p.factor; y < std::min(h, (py + 1) * p.factor); ++y)
+                    for (int x = px * p.factor; x < std::min(w, (px + 1) * p.factor); ++x, ++count)
+                        sum += visual(c, x, h - 1 - y);
+                p.pixels[(size_t(py) * p.width + px) * p.channels + c] =
+                    (unsigned char)std::floor(sum / count * 255.0 + 0.5);
+            }
+    return p;
+}
+
+void write_preview(const fs::path& path, const Preview& p) {
+    const fs::path tmp =
+        path.parent_path() / (path.stem().string() + ".tmp-" + std::to_string(::getpid()) + ".png");
+    auto out = OIIO::ImageOutput::create(path.string());
+    OIIO::ImageSpec spec(p.width, p.height, p.channels, OIIO::TypeDesc::UINT8);
+    if (!out || !out->open(tmp.string(), spec) ||
+        !out->write_image(OIIO::TypeDesc::UINT8, p.pixels.data()) || !out->close())
+        throw Error("cannot write " + path.string() + ": " + OIIO::geterror());
+    fs::rename(tmp, path);
+}
+
+std::optional<Preview> read_preview(const fs::path& path) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) return std::nullopt;
+    Preview p;
+    p.width = in->spec().width, p.height = in->spec().height, p.channels = in->spec().nchannels;
+    p.pixels.resize(size_t(p.width) * p.height * p.channels);
+    if (!in->read_image(0, 0, 0, p.channels, OIIO::TypeDesc::UINT8, p.pixels.data()))
+        return std::nullopt;
+    return p;
+}
+
+// Preview channels as planes (row 0 at the bottom, like every Plane): 8-bit codes for the exact
+// comparison, code / 255 for the difference image.
+std::vector<Plane<uint32_t>> code_planes(const Preview& p) {
+    std::vector<Plane<uint32_t>> planes;
+    for (int c = 0; c < p.channels; ++c) {
+        planes.emplace_back(p.width, p.height, 0u);
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x)
+                planes.back().at(x, p.height - 1 - y) =
+                    p.pixels[(size_t(y) * p.width + x) * p.channels + c];
+    }
+    return planes;
+}
+std::vector<FloatPlane> unit_planes(const Preview& p) {
+    std::vector<FloatPlane> planes;
+    for (const Plane<uint32_t>& codes : code_planes(p)) {
+        planes.emplace_back(p.width, p.height, 0.0f);
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x)
+                planes.back().at(x, y) = float(codes.at(x, y)) / 255.0f;
+    }
+    return planes;
+}
+
+// Primitive ids as floats for pictures and difference images (exact up to 2^24 triangles; no
+// primitive is -1).
+FloatPlane ids_as_floats(const Plane<uint32_t>& ids) {
+    FloatPlane f(ids.width(), ids.height(), 0.0f);
+    for (int y = 0; y < ids.height(); ++y)
+        for (int x = 0; x < ids.width(); ++x)
+            f.at(x, y) = ids.at(x, y) == kNoPrimitive ? -1.0f : float(ids.at(x, y));
+    return f;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reporting a mismatch: the actual buffer (EXR, and a PNG to look at), a difference image
+// (ImageBufAlgo::absdiff) against the best expected image available, the first differing pixel
+// and the largest difference.
+
+struct Options {
+    enum class Mode { check, matrix, update, repeat, dump, perturb, pixel } mode = Mode::check;
+    std::set<std::string> only; // --cases
+    bool reduced = false;       // --set reduced
+    std::optional<int> threads;
+    KernelPath kernel = KernelPath::automatic;
+    int repeat = 0;
+    fs::path golden_dir = fs::path(SSAO_SOURCE_DIR) / "tests" / "golden";
+    fs::path output_dir = SSAO_GOLDEN_OUTPUT_DIR;
+    fs::path expected_dir; // --expected-dir: buffers from --dump of a known-good build
+    fs::path dump_dir;
+    std::optional<std::pair<int, int>> inject; // --inject-fault X,Y (self-test of the reports)
+    std::vector<std::string> helper_args;      // --perturb, --pixel
+};
+
+void report_mismatch(const Options& o, const Case& c, const Cell& cell, const Render& actual,
+                     const Buffer& b, uint64_t golden_hash, const Render* reference) {
+    fs::create_directories(o.output_dir);
+    const std::string stem = c.name + "." + cell.name() + "." + b.name;
+    std::printf("  MISMATCH %s %s: hash %s, expected %s\n", c.name.c_str(), b.name.c_str(),
+                hash_hex(b.hash()).c_str(), hash_hex(golden_hash).c_str());
+    FloatPlane ids;
+    const FloatPlane* channels[3] = {b.channels[0], b.channels[1], b.channels[2]};
+    int count = b.count;
+    if (b.ids) ids = ids_as_floats(*b.ids), channels[0] = &ids, count = 1;
+    const fs::path actual_exr = o.output_dir / (stem + ".actual.exr");
+    io::write_exr(actual_exr, channels, count);
+    const fs::path actual_png = o.output_dir / (stem + ".actual.png");
+    write_preview(actual_png, make_preview(b, actual.camera));
+    std::printf("    wrote %s and %s\n", actual_exr.c_str(), actual_png.c_str());
+
+    // 1. An exact expected buffer: the reference cell's render, when it has the golden hash (a
+    // thread count or SIMD path that disagrees), or a dump of a known-good build.
+    const Buffer* exact = nullptr;
+    std::vector<Buffer> ref_buffers;
+    if (reference) ref_buffers = reference->buffers();
+    for (const Buffer& r : ref_buffers)
+        if (r.name == b.name && r.hash() == golden_hash) exact = &r;
+    FloatPlane loaded[3];
+    Buffer from_dump;
+    const char* exact_from = "the reference cell (scalar, 1 thread), which has the golden hash";
+    if (!exact && !o.expected_dir.empty() && !b.ids) {
+        const fs::path file = o.expected_dir / (c.name + "." + b.name + ".exr");
+        if (fs::exists(file)) {
+            const int n = io::read_exr(file, loaded, 3);
+            from_dump.name = b.name, from_dump.count = n;
+            for (int k = 0; k < n; ++k) from_dump.channels[k] = &loaded[k];
+            // The hash does not cover the size: a file of another shape is never the expectation.
+            const bool same_shape = n == b.count && loaded[0].width() == b.channels[0]->width() &&
+                                    loaded[0].height() == b.channels[0]->height();
+            if (same_shape && from_dump.hash() == golden_hash) {
+                exact = &from_dump;
+                exact_from = "--expected-dir, whose file has the golden hash";
+            } else {
+                std::printf("    %s does not have the golden hash and shape, not used\n",
+                            file.c_str());
+            }
+        }
+    }
+    if (exact) {
+        const ImageDiff d = b.ids ? compare_images(*b.ids, *exact->ids)
+                                  : compare_images(b.channels, exact->channels, b.count);
+        FloatPlane exact_ids;
+        const FloatPlane* expected[3] = {exact->channels[0], exact->channels[1],
+                                         exact->channels[2]};
+        if (b.ids) exact_ids = ids_as_floats(*exact->ids), expected[0] = &exact_ids;
+        const fs::path diff = o.output_dir / (stem + ".diff.exr");
+        write_difference_exr(diff, channels, expected, count);
+        std::printf("    against %s: %s\n    wrote %s\n", exact_from, describe(d).c_str(),
+                    diff.c_str());
+        return;
+    }
+
+    // 2. Only the hash and the preview are committed: compare the previews.
+    std::printf("    no exact expected buffer: the reference cell differs as well, so the output "
+                "itself changed\n");
+    const fs::path committed = o.golden_dir / "png" / (c.name + "." + b.name + ".png");
+    const std::optional<Preview> expected = b.ids ? std::nullopt : read_preview(committed);
+    if (!expected) {
+        std::printf("    no preview %s to compare with\n", committed.c_str());
+    } else {
+        const Preview now = make_preview(b, actual.camera);
+        if (now.width != expected->width || now.height != expected->height ||
+            now.channels != expected->channels) {
+            std::printf("    preview %s has another size\n", committed.c_str());
+        } else {
+            const std::vector<Plane<uint32_t>> ca = code_planes(now), ce = code_planes(*expected);
+            std::vector<const Plane<uint32_t>*> pa, pe;
+            for (int k = 0; k < now.channels; ++k) pa.push_back(&ca[k]), pe.push_back(&ce[k]);
+            const ImageDiff d = compare_images(pa.data(), pe.data(), now.channels);
+            if (d.equal()) {
+                std::printf("    the preview (1/%d scale, 8 bits) is unchanged: the change is "
+                            "below its resolution\n",
+                            now.factor);
+            } else {
+                const std::vector<FloatPlane> ua = unit_planes(now), ue = unit_planes(*expected);
+                std::vector<const FloatPlane*> fa, fe;
+                for (int k = 0; k < now.channels; ++k) fa.push_back(&ua[k]), fe.push_back(&ue[k]);
+                const fs::path diff = o.output_dir / (stem + ".preview-diff.exr");
+                write_difference_exr(diff, fa.data(), fe.data(), now.channels);
+                std::printf("    against the committed preview (1/%d scale, 8-bit codes): %s; "
+                            "the first differing preview pixel covers image pixels x %d..%d, "
+                            "y %d..%d\n    wrote %s\n",
+                            now.factor, describe(d).c_str(), d.first_x * now.factor,
+                            d.first_x * now.factor + now.factor - 1, d.first_y * now.factor,
+                            d.first_y * now.factor + now.factor - 1, diff.c_str());
+            }
+        }
+    }
+    std::printf("    for an exact difference image: build a known-good commit, run its "
+                "'ssao_golden --dump DIR', then rerun this with '--expected-dir DIR'\n");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+void usage() {
+    std::printf(
+        "usage: ssao_golden [mode] [options]\n\n"
+        "modes:\n"
+        "  (none)            render every case once and compare with tests/golden/expected.txt\n"
+        "  --matrix          every case in every cell: threads 1, 2, 3, 8 x kernels scalar,\n"
+        "                    sse, avx2, avx512 (those this CPU runs)\n"
+        "  --repeat N        render each case N times in one process; all renders must give\n"
+        "                    the same bytes, and the golden hashes\n"
+        "  --update          rewrite tests/golden/expected.txt and tests/golden/png/ (use\n"
+        "                    scripts/update-golden.sh)\n"
+        "  --dump DIR        write each case's float buffers to DIR/CASE.BUFFER.exr\n\n"
+        "options:\n"
+        "  --cases A,B       only these cases        --set reduced   the reduced case set\n"
+        "  --threads N       (check, repeat)         --kernel K      (check, repeat)\n"
+        "  --golden-dir DIR  expectations (default: the source tree's tests/golden)\n"
+        "  --output-dir DIR  where mismatches write images (default: %s)\n"
+        "  --expected-dir DIR  exact expected buffers from --dump, for difference images\n"
+        "  --inject-fault X,Y  flip the last bit of ao_raw at image pixel (X, Y) in every cell\n"
+        "                    but the reference (self-test of the failure reports)\n\n"
+        "helpers for the tests of 'ssao render --check' (X, Y: image pixel, top row first):\n"
+        "  --perturb IN.exr OUT.exr X Y D   copy IN with D added to channel 0 at (X, Y); print\n"
+        "                                   the copy's project hash\n"
+        "  --pixel FILE.exr X Y             print channel 0 at (X, Y)\n",
+        SSAO_GOLDEN_OUTPUT_DIR);
+}
+
+Options parse(int argc, char** argv) {
+    Options o;
+    cli::Args a(argc, argv, 1);
+    while (!a.done()) {
+        const std::string arg = a.next();
+        if (arg == "--help" || arg == "-h") {
+            usage();
+            std::exit(0);
+        } else if (arg == "--matrix") {
+            o.mode = Options::Mode::matrix;
+        } else if (arg == "--update") {
+            o.mode = Options::Mode::update;
+        } else if (arg == "--repeat") {
+            o.mode = Options::Mode::repeat;
+            o.repeat = cli::parse_int(arg, a.value(arg), 2, 100000);
+        } else if (arg == "--dump") {
+            o.mode = Options::Mode::dump;
+            o.dump_dir = a.value(arg);
+        } else if (arg == "--perturb" || arg == "--pixel") {
+            o.mode = arg == "--perturb" ? Options::Mode::perturb : Options::Mode::pixel;
+            for (int k = 0; k < (arg == "--perturb" ? 5 : 3); ++k)
+                o.helper_args.push_back(a.value(arg));
+        } else if (arg == "--cases") {
+            std::stringstream s(a.value(arg));
+            for (std::string name; std::getline(s, name, ',');) o.only.insert(name);
+        } else if (arg == "--set") {
+            const std::string v = a.value(arg);
+            if (v != "reduced" && v != "full") throw Error("--set: 'reduced' or 'full'");
+            o.reduced = v == "reduced";
+        } else if (arg == "--threads") {
+            o.threads = cli::parse_int(arg, a.value(arg), 1, 1024);
+        } else if (arg == "--kernel") {
+            o.kernel = parse_kernel_path(a.value(arg));
+        } else if (arg == "--golden-dir") {
+            o.golden_dir = a.value(arg);
+        } else if (arg == "--output-dir") {
+            o.output_dir = a.value(arg);
+        } else if (arg == "--expected-dir") {
+            o.expected_dir = a.value(arg);
+        } else if (arg == "--inject-fault") {
+            const std::string v = a.value(arg);
+            const size_t comma = v.find(',');
+            if (comma == std::string::npos) throw Error("--inject-fault X,Y");
+            o.inject = {cli::parse_int(arg, v.substr(0, comma), 0, 65535),
+                        cli::parse_int(arg, v.substr(comma + 1), 0, 65535)};
+        } else {
+            throw Error("unknown argument " + arg + " (try --help)");
+        }
+    }
+    return o;
+}
+
+std::vector<Case> selected_cases(const Options& o) {
+    std::vector<Case> out;
+    for (const Case& c : all_cases())
+        if ((o.only.empty() || o.only.count(c.name)) && (!o.reduced || c.reduced)) out.push_back(c);
+    for (const std::string& name : o.only)
+        if (std::none_of(all_cases().begin(), all_cases().end(),
+                         [&](const Case& c) { return c.name == name; }))
+            throw Error("--cases: no case " + name);
+    return out;
+}
+
+// "for each mesh in ../shared/meshes": a .view file there without a case fails the full run.
+std::vector<std::string> shared_views_without_case() {
+    std::vector<std::string> missing;
+    const fs::path dir = shared_dir() / "meshes";
+    if (!fs::is_directory(dir)) throw Error(dir.string() + " is missing (CI lays ../shared)");
+    for (const fs::directory_entry& f : fs::directory_iterator(dir)) {
+        if (f.path().extension() != ".view") continue;
+        const std::string source = "shared/meshes/" + f.path().filename().string();
+        if (std::none_of(all_cases().begin(), all_cases().end(),
+                         [&](const Case& c) { return c.source == source; }))
+            missing.push_back(source);
+    }
+    std::sort(missing.begin(), missing.end());
+    return missing;
+}
+
+std::vector<Cell> matrix_cells() {
+    std::vector<Cell> cells;
+    std::printf("matrix kernels:");
+    for (KernelPath k : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
+        if (kernel_path_supported(k)) {
+            std::printf(" %s", to_string(k));
+            for (int t : {1, 2, 3, 8}) cells.push_back({t, k});
+        } else {
+            std::printf(" (%s: not on this CPU)", to_string(k));
+        }
+    std::printf("; threads 1 2 3 8\n");
+    return cells;
+}
+
+uint64_t golden_hash(const Case& c, const Entry& e, const std::string& buffer) {
+    const auto it = e.find(buffer);
+    unsigned long long h = 0;
+    char rest = 0;
+    if (it == e.end() || it->second.size() != 16 ||
+        std::sscanf(it->second.c_str(), "%16llx%c", &h, &rest) != 1)
+        throw Error("expected.txt: case " + c.name + " has no valid " + buffer + " hash");
+    return h;
+}
+
+// Test hook for the failure reports: flips the lowest bit of one raw AO value.
+void inject_fault(const Options& o, Render& r) {
+    FloatPlane& ao = r.frame.ao_raw;
+    const auto [x, y] = *o.inject;
+    if (x >= ao.width() || y >= ao.height()) throw Error("--inject-fault outside the image");
+    float& v = ao.at(x, ao.height() - 1 - y);
+    uint32_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    bits ^= 1u;
+    std::memcpy(&v, &bits, sizeof bits);
+}
+
+// The inputs recorded beside the hashes; they must match what the table above pins.
+bool inputs_match(const Case& c, const Entry& e) {
+    const Entry inputs = {{"source", c.source},
+                          {"size", std::to_string(c.width) + "x" + std::to_string(c.height)},
+                          {"params", params_text(c.params)}};
+    bool ok = true;
+    for (const auto& [k, v] : inputs)
+        if (!e.count(k) || e.at(k) != v) {
+            std::printf("FAIL %s: %s is '%s' in the test but '%s' in expected.txt: the pinned "
+                        "inputs changed (run scripts/update-golden.sh and review)\n",
+                        c.name.c_str(), k.c_str(), v.c_str(), e.count(k) ? e.at(k).c_str() : "");
+            ok = false;
+        }
+    return ok;
+}
+
+bool is_reference(const Cell& cell) {
+    return cell.threads == kReferenceCell.threads && cell.kernel == kReferenceCell.kernel;
+}
+
+// Checks one case in every cell; returns the number of failures (mismatching buffers, repeats
+// that differ).
+int check_case(const Options& o, const Case& c, const Entry& e, const std::vector<Cell>& cells,
+               int repeats, int& renders) {
+    const Scene scene = load_scene(resolve(c.source));
+    std::optional<Render> reference;
+    int bad = 0;
+    for (const Cell& cell : cells) {
+        Render r = render(scene, c, cell);
+        ++renders;
+        if (o.inject && !is_reference(cell)) inject_fault(o, r);
+        const std::vector<Buffer> buffers = r.buffers();
+        std::vector<std::pair<const Buffer*, uint64_t>> mismatches;
+        for (const Buffer& b : buffers)
+            if (const uint64_t g = golden_hash(c, e, b.name); b.hash() != g)
+                mismatches.emplace_back(&b, g);
+        if (!mismatches.empty()) {
+            std::printf("  %s in cell %s (kernel %s ran):\n", c.name.c_str(), cell.name().c_str(),
+                        to_string(r.frame.path));
+            // A differing cell is diffed against the reference cell (rendered once, on demand).
+            if (!is_reference(cell) && !reference) {
+                reference = render(scene, c, kReferenceCell);
+                ++renders;
+            }
+            for (const auto& [b, g] : mismatches)
+                report_mismatch(o, c, cell, r, *b, g, is_reference(cell) ? nullptr : &*reference);
+            bad += int(mismatches.size());
+        }
+        // Repeated renders in this process must give these bytes again, not just the hash.
+        for (int rep = 1; rep < repeats; ++rep) {
+            const Render again = render(scene, c, cell);
+            ++renders;
+            const std::vector<Buffer> bb = again.buffers();
+            for (size_t k = 0; k < bb.size(); ++k) {
+                const Buffer &a = bb[k], &f = buffers[k];
+                const ImageDiff d = a.ids ? compare_images(*a.ids, *f.ids)
+                                          : compare_images(a.channels, f.channels, a.count);
+                if (!d.equal()) {
+                    std::printf("  REPEAT %s %s: render %d differs from render 1: %s\n",
+                                c.name.c_str(), a.name.c_str(), rep + 1, describe(d).c_str());
+                    ++bad;
+                }
+            }
+        }
+        if (is_reference(cell) && !reference) reference = std::move(r);
+    }
+    return bad;
+}
+
+int run_checks(const Options& o, const std::vector<Case>& cases) {
+    const Expectations x = read_expectations(o.golden_dir / "expected.txt");
+    int failures = 0;
+    if (o.only.empty() && !o.reduced) {
+        for (const std::string& v : shared_views_without_case()) {
+            std::printf("FAIL: %s has no golden case (add one to tests/golden/ssao_golden.cpp, "
+                        "then run scripts/update-golden.sh)\n",
+                        v.c_str());
+            ++failures;
+        }
+        for (const auto& entry : x)
+            if (std::none_of(all_cases().begin(), all_cases().end(),
+                             [&](const Case& c) { return c.name == entry.first; })) {
+                std::printf("FAIL: expected.txt has case %s, which the test no longer has\n",
+                            entry.first.c_str());
+                ++failures;
+            }
+    }
+    std::vector<Cell> cells;
+    if (o.mode == Options::Mode::matrix)
+        cells = matrix_cells();
+    else
+        cells = {{o.threads.value_or(hardware_threads()), o.kernel}};
+    const int repeats = o.mode == Options::Mode::repeat ? o.repeat : 1;
+    int renders = 0;
+    for (const Case& c : cases) {
+        const auto it = x.find(c.name);
+        if (it == x.end()) {
+            std::printf("FAIL %s: no expectation (run scripts/update-golden.sh)\n", c.name.c_str());
+            ++failures;
+            continue;
+        }
+        if (!inputs_match(c, it->second)) {
+            ++failures;
+            continue;
+        }
+        const int bad = check_case(o, c, it->second, cells, repeats, renders);
+        std::printf("%s %s (%dx%d, %zu cell%s", bad ? "FAIL" : "ok  ", c.name.c_str(), c.width,
+                    c.height, cells.size(), cells.size() == 1 ? "" : "s");
+        if (repeats > 1) std::printf(", %d renders each", repeats);
+        std::printf(")\n");
+        std::fflush(stdout);
+        failures += bad != 0;
+    }
+    std::printf("%s: %zu case%s x %zu cell%s, %d renders\n", failures ? "FAILED" : "passed",
+                cases.size(), cases.size() == 1 ? "" : "s", cells.size(),
+                cells.size() == 1 ? "" : "s", renders);
+    return failures ? 1 : 0;
+}
+
+// --update: the reference cell gives the hashes, and the fastest cell must agree before anything
+// is written, so that a broken determinism guarantee is never blessed.
+int run_update(const Options& o) {
+    if (!o.only.empty() || o.reduced) throw Error("--update rewrites every case; no --cases/--set");
+    if (const std::vector<std::string> missing = shared_views_without_case(); !missing.empty())
+        throw Error(missing[0] + " has no golden case: add one to tests/golden/ssao_golden.cpp");
+    const fs::path file = o.golden_dir / "expected.txt", png_dir = o.golden_dir / "png";
+    Expectations old;
+    if (fs::exists(file)) old = read_expectations(file);
+    fs::create_directories(png_dir);
+    std::vector<std::pair<std::string, Entry>> entries;
+    std::set<fs::path> written;
+    for (const Case& c : all_cases()) {
+        const Scene scene = load_scene(resolve(c.source));
+        const Render ref = render(scene, c, kReferenceCell);
+        const Render fast = render(scene, c, {hardware_threads(), KernelPath::automatic});
+        const std::vector<Buffer> rb = ref.buffers(), fb = fast.buffers();
+        for (size_t k = 0; k < rb.size(); ++k)
+            if (rb[k].hash() != fb[k].hash())
+                throw Error(c.name + " " + rb[k].name + ": scalar/1 thread and " +
+                            to_string(fast.frame.path) + "/" + std::to_string(hardware_threads()) +
+                            " threads differ; determinism is broken, nothing was updated");
+        const Entry e = entry_of(c, ref);
+        std::string changes;
+        if (!old.count(c.name))
+            changes = "new";
+        else
+            for (const char* k : kKeyOrder)
+                if (old.at(c.name).count(k) == 0 || old.at(c.name).at(k) != e.at(k))
+                    changes += std::string(changes.empty() ? "" : ", ") + k;
+        std::printf("%-20s %s\n", c.name.c_str(), changes.empty() ? "unchanged" : changes.c_str());
+        entries.emplace_back(c.name, e);
+        for (const Buffer& b : rb) {
+            if (b.ids) continue; // ids have no picture worth looking at
+            const fs::path png = png_dir / (c.name + "." + b.name + ".png");
+            write_preview(png, make_preview(b, ref.camera));
+            written.insert(png);
+        }
+    }
+    for (const auto& entry : old)
+        if (std::none_of(entries.begin(), entries.end(),
+                         [&](const auto& n) { return n.first == entry.first; }))
+            std::printf("%-20s removed\n", entry.first.c_str());
+    for (const fs::directory_entry& f : fs::directory_iterator(png_dir))
+        if (f.path().extension() == ".png" && !written.count(f.path())) {
+            std::printf("removed stale %s\n", f.path().c_str());
+            fs::remove(f.path());
+        }
+    write_file_atomically(file, expectations_text(entries));
+    std::printf("wrote %s and %zu previews in %s\n", file.c_str(), written.size(), png_dir.c_str());
+    return 0;
+}
+
+// --perturb IN OUT X Y D and --pixel FILE X Y.
+int run_helper(const Options& o) {
+    const std::vector<std::string>& a = o.helper_args;
+    FloatPlane planes[3];
+    const int n = io::read_exr(a[0], planes, 3);
+    const int i = o.mode == Options::Mode::perturb ? 2 : 1;
+    const int x = cli::parse_int("X", a[i], 0, planes[0].width() - 1);
+    const int y = cli::parse_int("Y", a[i + 1], 0, planes[0].height() - 1);
+    float& v = planes[0].at(x, planes[0].height() - 1 - y);
+    if (o.mode == Options::Mode::pixel) {
+        std::printf("%.9g\n", double(v));
+        return 0;
+    }
+    v += cli::parse_float("D", a[4], -1e30f, 1e30f);
+    const FloatPlane* channels[3] = {&planes[0], &planes[1], &planes[2]};
+    io::write_exr(a[1], channels, n);
+    std::printf("%s\n", hash_hex(hash_planes(channels, n)).c_str()); // the new file's hash
+    return 0;
+}
+
+// --dump DIR: the float buffers of the reference cell, for --expected-dir on another build.
+int run_dump(const Options& o, const std::vector<Case>& cases) {
+    fs::create_directories(o.dump_dir);
+    for (const Case& c : cases) {
+        const Scene scene = load_scene(resolve(c.source));
+        const Render ref = render(scene, c, kReferenceCell);
+        for (const Buffer& b : ref.buffers())
+            if (!b.ids)
+                io::write_exr(o.dump_dir / (c.name + "." + b.name + ".exr"), b.channels, b.count);
+        std::printf("%s: wrote %s/%s.*.exr\n", c.name.c_str(), o.dump_dir.c_str(), c.name.c_str());
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Options o = parse(argc, argv);
+        const std::vector<Case> cases = selected_cases(o);
+        if (o.mode == Options::Mode::perturb || o.mode == Options::Mode::pixel)
+            return run_helper(o);
+        if (o.mode == Options::Mode::update) return run_update(o);
+        if (o.mode == Options::Mode::dump) return run_dump(o, cases);
+        return run_checks(o, cases);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "ssao_golden: error: %s\n", e.what());
+        return 2;
+    }
+}

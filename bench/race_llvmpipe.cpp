@@ -225,9 +225,11 @@ int race(int argc, char** argv) {
         if (p.pin) pin_to_cpu0();
         Series ours, gl;
         KernelPath path = KernelPath::automatic;
+        Frame f; // reused: llvmpipe keeps its framebuffer between frames too
+        SsaoWorkspace workspace;
         for (int r = -2; r < o.runs; ++r) {
-            const Frame f = render_frame(s.scene.mesh, s.camera, s.params, KernelPath::automatic,
-                                         p.ours_threads);
+            render_frame(s.scene.mesh, s.camera, s.params, KernelPath::automatic, p.ours_threads, f,
+                         workspace);
             const glsl::GlTimings t = w.run();
             path = f.path;
             if (r < 0) continue;

@@ -178,8 +178,9 @@ int render_command(int argc, char** argv) {
 
     std::vector<double> raster_ms, ssao_ms, blur_ms, total_ms;
     Frame frame;
+    SsaoWorkspace workspace;
     for (int r = 0; r < o.repeat; ++r) {
-        frame = render_frame(scene.mesh, scene.camera, o.params, o.kernel, threads);
+        render_frame(scene.mesh, scene.camera, o.params, o.kernel, threads, frame, workspace);
         raster_ms.push_back(frame.raster_ms);
         ssao_ms.push_back(frame.ssao_ms);
         blur_ms.push_back(frame.blur_ms);

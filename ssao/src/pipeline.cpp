@@ -18,27 +18,33 @@ bool FrameHashes::operator==(const FrameHashes& o) const {
 
 Frame render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params,
                    KernelPath path, int threads) {
+    Frame f;
+    SsaoWorkspace ws;
+    render_frame(mesh, camera, params, path, threads, f, ws);
+    return f;
+}
+
+void render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params, KernelPath path,
+                  int threads, Frame& f, SsaoWorkspace& ws) {
     validate_camera(camera);
     validate(params);
-    Frame f;
     f.path = resolve_kernel_path(path);
     const glm::mat4 view = view_matrix(camera), proj = projection_matrix(camera);
     RasterParams rp;
     rp.width = camera.width;
     rp.height = camera.height;
     rp.threads = threads;
-    double t0 = now_ms();
-    f.gbuffer = rasterize(mesh, view, proj, rp);
-    double t1 = now_ms();
+    const double t0 = now_ms();
+    rasterize(mesh, view, proj, rp, f.gbuffer);
+    const double t1 = now_ms();
     const Projection p = make_projection(proj);
-    f.ao_raw = compute_ao(f.gbuffer, p, params, f.path, threads);
-    double t2 = now_ms();
-    f.ao = blur_ao(f.ao_raw, f.gbuffer, p, params, f.path, threads);
-    double t3 = now_ms();
+    compute_ao(f.gbuffer, p, params, f.path, threads, f.ao_raw, ws);
+    const double t2 = now_ms();
+    blur_ao(f.ao_raw, f.gbuffer, p, params, f.path, threads, f.ao, ws);
+    const double t3 = now_ms();
     f.raster_ms = t1 - t0;
     f.ssao_ms = t2 - t1;
     f.blur_ms = t3 - t2;
-    return f;
 }
 
 FrameHashes hash_frame(const Frame& f) {

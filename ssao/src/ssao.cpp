@@ -90,6 +90,22 @@ KernelPath resolve_kernel_path(KernelPath requested) {
 
 FloatPlane compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& params,
                       KernelPath path, int threads) {
+    FloatPlane out;
+    SsaoWorkspace ws;
+    compute_ao(g, proj, params, path, threads, out, ws);
+    return out;
+}
+
+FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
+                   const SsaoParams& params, KernelPath path, int threads) {
+    FloatPlane out;
+    SsaoWorkspace ws;
+    blur_ao(ao, g, proj, params, path, threads, out, ws);
+    return out;
+}
+
+void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& params, KernelPath path,
+                int threads, FloatPlane& out, SsaoWorkspace& ws) {
     validate(params);
     check_gbuffer(g, "compute_ao");
     const Kernels k = kernels_for(path);
@@ -101,14 +117,18 @@ FloatPlane compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams
     for (const glm::vec3& v : kernel) kx.push_back(v.x), ky.push_back(v.y), kz.push_back(v.z);
     for (const glm::vec3& v : noise) rx.push_back(v.x), ry.push_back(v.y), rz.push_back(v.z);
 
-    FloatPlane out(g.width(), g.height(), 1.0f);
-    FloatPlane eye_inv_w(g.width(), g.height(), 1.0f);
+    out.resize(g.width(), g.height());
+    FloatPlane& eye_inv_w = ws.eye_inv_w;
+    eye_inv_w.resize(g.width(), g.height());
+    // Row padding included: the SIMD kernels may load (never use) lanes past the width.
+    const size_t stride = eye_inv_w.stride();
     parallel_chunks(threads, g.height(), 16, [&](int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
             const float* d = g.depth.row(y);
             float* e = eye_inv_w.row(y);
             for (int x = 0; x < g.width(); ++x)
                 e[x] = 1.0f / ((d[x] * 2.0f - 1.0f) * proj.inv_p32 + proj.p22_over_p32);
+            for (size_t x = size_t(g.width()); x < stride; ++x) e[x] = 1.0f;
         }
     });
     detail::AoJob j;
@@ -143,20 +163,20 @@ FloatPlane compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams
     j.bias_eye = params.bias * params.radius;
     j.falloff_power = params.falloff_power;
     parallel_chunks(threads, j.height, kRowGrain, [&](int y0, int y1) { k.ao(j, y0, y1); });
-    return out;
 }
 
-FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
-                   const SsaoParams& params, KernelPath path, int threads) {
+void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
+             const SsaoParams& params, KernelPath path, int threads, FloatPlane& out,
+             SsaoWorkspace& ws) {
     validate(params);
     check_gbuffer(g, "blur_ao");
     if (ao.width() != g.width() || ao.height() != g.height())
         throw Error("blur_ao: AO and G-buffer sizes differ");
     const int W = g.width(), H = g.height();
-    FloatPlane out(W, H, 1.0f);
+    out.resize(W, H);
     if (params.blur == BlurMode::none) {
-        for (int y = 0; y < H; ++y) std::copy(ao.row(y), ao.row(y) + W, out.row(y));
-        return out;
+        for (int y = 0; y < H; ++y) std::copy(ao.row(y), ao.row(y) + ao.stride(), out.row(y));
+        return;
     }
     const Kernels k = kernels_for(path);
     const int size = params.blur_size > 0 ? params.blur_size : params.noise_size;
@@ -164,20 +184,25 @@ FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& pro
     const int lo = -(size / 2), hi = lo + size - 1;
 
     // Eye distance -z_eye for the depth test of the depth-aware blur; +inf marks background.
-    FloatPlane eye_distance(W, H, __builtin_inff());
+    FloatPlane& eye_distance = ws.eye_distance;
+    eye_distance.resize(W, H);
     const bool depth_aware = params.blur == BlurMode::depth;
+    const size_t stride = eye_distance.stride();
     if (depth_aware) {
         parallel_chunks(threads, H, 16, [&](int y0, int y1) {
             for (int y = y0; y < y1; ++y) {
                 const float* d = g.depth.row(y);
                 float* e = eye_distance.row(y);
                 for (int x = 0; x < W; ++x)
-                    if (d[x] < 1.0f)
-                        e[x] = 1.0f / ((d[x] * 2.0f - 1.0f) * proj.inv_p32 + proj.p22_over_p32);
+                    e[x] = d[x] < 1.0f
+                               ? 1.0f / ((d[x] * 2.0f - 1.0f) * proj.inv_p32 + proj.p22_over_p32)
+                               : __builtin_inff();
+                for (size_t x = size_t(W); x < stride; ++x) e[x] = __builtin_inff();
             }
         });
     }
-    FloatPlane tmp(W, H, 1.0f);
+    FloatPlane& tmp = ws.blur_tmp;
+    tmp.resize(W, H);
     detail::BlurJob j;
     j.in = ao.data();
     j.out = tmp.data();
@@ -193,7 +218,6 @@ FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& pro
     j.in = tmp.data();
     j.out = out.data();
     parallel_chunks(threads, H, kRowGrain * 4, [&](int y0, int y1) { k.blur_v(j, y0, y1); });
-    return out;
 }
 
 } // namespace ssao

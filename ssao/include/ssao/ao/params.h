@@ -9,19 +9,30 @@ namespace ssao {
 enum class BlurMode { none, box, depth };
 enum class KernelPath { automatic, scalar, sse, avx2, avx512 };
 
+// Defaults are documented here and in README.md ("The algorithm"). Golden tests and benchmarks set
+// every field explicitly, so a change of default never changes their expectations.
 struct SsaoParams {
-    int samples = 16;    // N kernel vectors per pixel, [1, 4096]
-    float radius = 0.5f; // eye-space sampling radius R (scene units), > 0
-    float bias = 0.02f;  // occluded only if the occluder is this far in front, as a fraction of R
-    int falloff_power =
-        1;              // occluder weight (1 - d/R)^p for d < R, 0 beyond; p in [0, 8], 0 = binary
-    int noise_size = 4; // side of the tiled random-vector texture, [1, 64]
-    uint64_t seed = 1;  // kernel and noise come from this through our own PRNG
-    bool hemisphere = true; // kernel turned into the normal's hemisphere (else a sphere, reflected)
+    // N kernel vectors per pixel, 1..4096.
+    int samples = 16;
+    // Eye-space sampling radius R in scene units, > 0 (the tool's default: ssao::default_radius).
+    float radius = 0.5f;
+    // Occluded only if the occluder is in front of the sample, and (with normals) above the
+    // tangent plane, by bias * R; 0 <= bias < 1.
+    float bias = 0.02f;
+    // Occluder weight (1 - d / R)^p for d < R, 0 beyond; p in 0..8 (0 = binary).
+    int falloff_power = 1;
+    // Side of the tiled random-vector texture, 1..64.
+    int noise_size = 4;
+    // Kernel and noise come from this seed through our own PRNG (PCG32).
+    uint64_t seed = 1;
+    // Kernel rotated into the normal's hemisphere; false: a ball kernel reflected by the noise.
+    bool hemisphere = true;
     BlurMode blur = BlurMode::box;
-    int blur_size =
-        0; // box: side of the box (0 = noise_size); depth: taps each side (0 = noise_size)
-    float blur_depth_tolerance = 0.05f; // depth blur: max relative eye-depth difference still mixed
+    // Side n of the blur footprint for both blurs, offsets -(n/2) .. n - 1 - n/2 (0 = noise_size).
+    int blur_size = 0;
+    // Depth-aware blur: taps whose eye distance differs from the centre's by more than this
+    // fraction of it are not mixed.
+    float blur_depth_tolerance = 0.05f;
 };
 
 // Throws ssao::Error naming the first bad parameter and the accepted range.

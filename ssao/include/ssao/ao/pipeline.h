@@ -21,6 +21,10 @@ struct FrameHashes {
 
 Frame render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params,
                    KernelPath path = KernelPath::automatic, int threads = 1);
+// The same into an existing frame, reusing its buffers (and the workspace) when the size matches:
+// for repeated renders and benchmarks.
+void render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params, KernelPath path,
+                  int threads, Frame& frame, SsaoWorkspace& workspace);
 FrameHashes hash_frame(const Frame& frame);
 
 // The default radius for a scene: a fixed fraction of its bounding-box diagonal.

@@ -31,4 +31,15 @@ FloatPlane compute_ao(const GBuffer& gbuffer, const Projection& projection,
 FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& gbuffer, const Projection& projection,
                    const SsaoParams& params, KernelPath path, int threads);
 
+// Reusable memory for repeated frames: the outputs and scratch planes keep their allocation when
+// the size does not change (fresh pages cost more than a blur pass here).
+struct SsaoWorkspace {
+    FloatPlane eye_inv_w, eye_distance, blur_tmp;
+};
+void compute_ao(const GBuffer& gbuffer, const Projection& projection, const SsaoParams& params,
+                KernelPath path, int threads, FloatPlane& out, SsaoWorkspace& workspace);
+void blur_ao(const FloatPlane& ao, const GBuffer& gbuffer, const Projection& projection,
+             const SsaoParams& params, KernelPath path, int threads, FloatPlane& out,
+             SsaoWorkspace& workspace);
+
 } // namespace ssao

@@ -187,10 +187,14 @@ Run run_item(const Workload& w, const Item& item, int threads, KernelPath kernel
     const std::string what = w.name + " " + item.name + ", " + threads_text(threads);
     std::vector<std::pair<std::string, std::pair<int, int>>> seen; // line -> (frames, first)
     const int total = rep.warmup + rep.timed;
+    // One frame and workspace per run: the warm-up frames allocate them, the timed frames reuse
+    // them (rewriting every pixel), so the times are the passes and not the page faults.
+    Frame f;
+    SsaoWorkspace ws;
     for (int k = 0; k < total; ++k) {
         const bool warmup = k < rep.warmup;
         progress.frame(what, k + 1, total, warmup, k == 0);
-        const Frame f = render_frame(scene.mesh, scene.camera, item.params, kernel, threads);
+        render_frame(scene.mesh, scene.camera, item.params, kernel, threads, f, ws);
         r.path = f.path;
         if (!warmup) {
             r.raster.push_back(f.raster_ms);

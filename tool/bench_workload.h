@@ -48,7 +48,7 @@ inline SsaoParams preset_params(Preset p, float radius) {
     s.seed = 1;
     s.hemisphere = true;
     s.blur = p == Preset::light ? BlurMode::box : BlurMode::depth;
-    s.blur_size = 4; // box: 4 x 4; depth: 4 taps each side
+    s.blur_size = 4; // both blurs: a footprint of side 4, offsets -2 .. 1
     s.blur_depth_tolerance = 0.05f;
     return s;
 }

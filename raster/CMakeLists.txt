@@ -1,7 +1,15 @@
 add_library(ssao_raster
   src/image.cpp
   src/parallel.cpp
-  src/rasterizer.cpp)
+  src/rasterizer.cpp
+  src/band_avx2.cpp
+  src/band_avx512.cpp)
+# The baseline kernels use SSE4.1 (blendv, round); wider kernels are chosen at run time.
+# Only these files may use wider instructions: nothing they define is shared with other files.
+set_source_files_properties(src/rasterizer.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1")
+set_source_files_properties(src/band_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+set_source_files_properties(src/band_avx512.cpp PROPERTIES COMPILE_OPTIONS
+  "-mavx512f;-mavx512vl;-mavx512bw;-mavx512dq")
 add_library(ssao::raster ALIAS ssao_raster)
 set_target_properties(ssao_raster PROPERTIES EXPORT_NAME raster)
 target_include_directories(ssao_raster PUBLIC

@@ -391,3 +391,43 @@ TEST_CASE("raster: every shared mesh renders with sane buffers", "[raster][share
         CHECK(st.triangles_dropped * 1000 < s.mesh.triangle_count());
     }
 }
+
+TEST_CASE("raster: a clipped triangle whose new vertices leave the guard band is dropped",
+          "[raster]") {
+    // Found by differential fuzzing: view and projection entries up to 2^54 make the clipped
+    // vertices' window positions meaningless (catastrophic cancellation), far outside the guard
+    // band. Snapping such a vertex overflowed the fixed-point arithmetic (undefined behaviour:
+    // an out-of-range float-to-int conversion and int64 overflow in the edge functions); it is
+    // dropped instead.
+    glm::mat4 V(0.0f), P(0.0f);
+    const float v[4][4] = {{-0x1.215p-16f, 0x1.7248p+17f, -0x1.8678p+20f, -0x1.498p+19f},
+                           {0x1.04e94cp-116f, 0x1.6c9p-9f, 0x1.560416p+54f, -0x1.616p-4f},
+                           {0x1.d22p-9f, 0x1.aa94p+3f, 0x1.999p+6f, -0x1.06e4p-2f},
+                           {0x1.c1ep+7f, 0x1.609cp+12f, -0x1.2a34p+14f, 0x1.b3ap+18f}};
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) V[c][r] = v[c][r];
+    P[0][0] = 0x1.f1a8p+29f;
+    P[1][1] = 0x1.601p+2f;
+    P[2][2] = -0x1.4904p+28f;
+    P[2][3] = -1.0f;
+    P[3][2] = 0x1.3f6p-11f;
+    Mesh m;
+    m.positions = {{-0x1.7ec4p+27f, -0x1.1fecp+31f, 0x1.bb4cp+4f},
+                   {0x1.01cp-17f, -0x1.0034p+22f, -0x1.45bp+19f},
+                   {-0x1.69d4p-13f, 0x1.1b7p-16f, -0x1.1c6p+3f}};
+    m.normals.assign(3, glm::vec3(0.0f, 0.0f, 1.0f)); // (a face normal would overflow to inf)
+    m.indices = {0, 1, 2};
+    for (int threads : {1, 2}) {
+        RasterParams rp = viewport(226, 16, threads);
+        rp.cull_backfaces = true;
+        RasterStats st;
+        const GBuffer g = rasterize(m, V, P, rp, &st);
+        INFO("threads " << threads);
+        CHECK(st.triangles_clipped == 1);
+        CHECK(st.triangles_rasterized == 0);
+        CHECK(st.triangles_dropped == 3); // the fan's three pieces
+        CHECK(count_value(g.prim_id, kNoPrimitive) == size_t(226 * 16));
+        const Plane<uint32_t> cover = count_coverage(m, V, P, rp);
+        CHECK(count_value(cover, 0) == size_t(226 * 16));
+    }
+}

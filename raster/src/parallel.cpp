@@ -1,8 +1,11 @@
 #include "ssao/raster/parallel.h"
 
 #include <algorithm>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
@@ -15,6 +18,26 @@ int hardware_threads() {
     return std::max(1u, std::thread::hardware_concurrency());
 }
 
+namespace {
+
+// One arena per thread count, created on first use and kept: a frame makes several parallel calls,
+// and a fresh arena each time costs its set-up and the workers' moving over (a large share of a
+// phase that lasts a millisecond). Never destroyed, so that no static destructor races TBB's own.
+tbb::task_arena& arena_for(int threads) {
+    static std::mutex lock;
+    static auto* arenas = new std::vector<std::unique_ptr<tbb::task_arena>>();
+    std::lock_guard<std::mutex> guard(lock);
+    if (arenas->size() <= size_t(threads)) arenas->resize(size_t(threads) + 1);
+    std::unique_ptr<tbb::task_arena>& a = (*arenas)[size_t(threads)];
+    if (!a) {
+        a = std::make_unique<tbb::task_arena>(threads);
+        a->initialize();
+    }
+    return *a;
+}
+
+} // namespace
+
 void parallel_chunks(int threads, int count, int grain, const std::function<void(int, int)>& body) {
     if (count <= 0) return;
     grain = std::max(1, grain);
@@ -25,13 +48,7 @@ void parallel_chunks(int threads, int count, int grain, const std::function<void
     }
     // A fixed chunk list handed out one at a time: the two vCPUs here are not equally fast, so
     // static halves would finish at the slower core's pace.
-    // More threads than cores is allowed (tests run 8 on 2 cores to shake out ordering bugs); the
-    // scoped limit lets the arena really have them instead of TBB's default cap.
-    std::optional<tbb::global_control> allow;
-    if (threads > hardware_threads())
-        allow.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
-    tbb::task_arena arena(threads);
-    arena.execute([&] {
+    auto run = [&] {
         tbb::parallel_for(
             tbb::blocked_range<int>(0, chunks, 1),
             [&](const tbb::blocked_range<int>& r) {
@@ -39,7 +56,16 @@ void parallel_chunks(int threads, int count, int grain, const std::function<void
                     body(c * grain, std::min(count, (c + 1) * grain));
             },
             tbb::simple_partitioner());
-    });
+    };
+    if (threads <= hardware_threads()) {
+        arena_for(threads).execute(run);
+        return;
+    }
+    // More threads than cores is allowed (tests run 8 on 2 cores to shake out ordering bugs); the
+    // scoped limit lets the arena really have them instead of TBB's default cap.
+    tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    tbb::task_arena arena(threads);
+    arena.execute(run);
 }
 
 } // namespace ssao

@@ -1,13 +1,20 @@
 // Tile-binned, fixed-point, half-space rasterizer (Pineda 1988) that writes what an OpenGL frame
 // buffer would hold: float window depth and eye-space normals.
 //
-// Determinism: every value a pixel receives is a function of one triangle's set-up and the pixel's
-// absolute coordinates, evaluated in exact integer or fixed-order IEEE arithmetic. Triangles are
-// binned to tiles in submission order and each tile is rasterized by one task, so neither thread
-// count nor scheduling can change a bit.
+// Pipeline: a vertex stage (transform, outcodes and window positions once per vertex), triangle
+// set-up and binning in fixed chunks of triangles (each chunk bins its own triangles to tiles, in
+// submission order), then one task per tile that clears it, scan-converts its triangles chunk by
+// chunk into depth and a visibility buffer, and resolves the visible triangles' normals while the
+// tile is still in cache. The tile kernel exists once per instruction set (band_kernel.h), chosen
+// at run time; all give the same bits.
 //
-// Overflow: coordinates are snapped to 1/256 pixel in int64. Triangles reaching beyond a guard band
-// of kGuardPixels around the viewport are clipped (with the near plane) in homogeneous space, so
+// Determinism: every value a pixel receives is a function of one triangle's set-up and the pixel's
+// absolute coordinates, evaluated in exact integer or fixed-order IEEE arithmetic. Each tile visits
+// its triangles in submission order and is written by one task, so neither thread count nor
+// scheduling nor instruction set can change a bit.
+//
+// Overflow: coordinates are snapped to 1/256 pixel. Triangles reaching beyond a guard band of
+// kGuardPixels around the viewport are clipped (with the near plane) in homogeneous space, so
 // snapped coordinates stay below 2^25 in magnitude and every edge function value below 2^52: exact
 // in int64 (and in double) with margin.
 #include "ssao/raster/rasterizer.h"
@@ -15,30 +22,37 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
-
-#include <emmintrin.h>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
+
+#include <smmintrin.h>
 
 #include <glm/glm.hpp>
 
+#include "band_kernel.h"
 #include "ssao/raster/parallel.h"
 
 namespace ssao {
 
+using namespace raster_detail;
+
 namespace {
 
-constexpr int kSubpixelBits = 8;
-constexpr int64_t kSubpixel = int64_t(1) << kSubpixelBits;
 // Tiles are bands of full rows: a wide triangle is then walked once per row, not once per row and
-// tile column, and a band's depth rows (1920 x 16 floats = 120 KiB) stay in L2. 68 bands at 1080p
-// are plenty for dynamic hand-out to a few threads.
+// tile column, and a band's depth and record rows (1920 x 16 x 8 bytes = 240 KiB) stay in L2 from
+// the clear through the resolve. 68 bands at 1080p are plenty for dynamic hand-out to a few
+// threads.
 constexpr int kTileRows = 16;
+static_assert(kTileRows <= kMaxRows, "a tile's rows must fit the row-span arrays");
 constexpr int kTileColumns = 2048;
 constexpr double kGuardPixels = 16384.0;
 constexpr int kMaxViewport = 65536;
 constexpr int kTriangleChunk = 2048;
-constexpr uint32_t kNoRecord = 0xffffffffu;
+constexpr int kVertexChunk = 8192;
 
 double now_ms() {
     using namespace std::chrono;
@@ -51,28 +65,6 @@ double now_ms() {
 struct ClipVertex {
     glm::dvec4 clip;
     glm::vec3 normal; // eye space
-};
-
-// A triangle ready for scan conversion: snapped, counter-clockwise, with the per-vertex terms
-// that depth and perspective-correct normal interpolation need.
-struct RasterTriangle {
-    int64_t x[3], y[3];     // window position in 1/256 pixel
-    int64_t bias[3];        // 0 for top-left edges (inclusive), 1 otherwise: the fill rule
-    int bx0, by0, bx1, by1; // pixel bounding box, inclusive, clamped to the viewport
-    // Window depth as a plane through the unsnapped vertices, z = z0 + dzdx (x - x0) + dzdy (y -
-    // y0): snapping moves a vertex by up to 1/512 pixel, which on a steep plane near the horizon
-    // would shift depth by several float ulps.
-    double z0, x0, y0, dzdx, dzdy;
-};
-
-// What the normal resolve needs of a triangle, kept apart so that the resolve pass streams 48
-// bytes per triangle: the eye normal divided by clip w is affine in window space (perspective-
-// correct interpolation), q(x, y) = q0 + dqdx (x - x0) + dqdy (y - y0), and the common factor
-// 1 / sum(l_i / w_i) cancels when the result is normalized.
-struct NormalPlane {
-    float x0, y0;
-    glm::vec3 q0, dqdx, dqdy;
-    uint32_t prim;
 };
 
 // Plane through three window-space points: value and gradient at point 0. Zero gradient for a
@@ -134,75 +126,80 @@ struct Setup {
     double half_w, half_h;
     double guard_x, guard_y; // guard band in NDC units
     bool cull_backfaces;
+    int tiles_x, ntiles;
 };
 
 struct TriangleCounts {
     size_t dropped = 0, culled = 0, clipped = 0;
 };
 
-// Snaps one (already clipped) triangle and appends it to `out` unless it has no area.
-void emit_triangle(const Setup& s, const ClipVertex* v, uint32_t prim, bool flat,
-                   const glm::vec3& face_normal, std::vector<RasterTriangle>& out,
-                   std::vector<NormalPlane>& normals, TriangleCounts& counts) {
-    RasterTriangle t;
+// A vertex in window coordinates: position (double), 1/w, and the position snapped to 1/256 pixel.
+struct Projected {
+    double xw, yw, wz, inv_w;
+    int32_t sx, sy;
+};
+
+// Window coordinates beyond this (in pixels) cannot come from a vertex inside the guard band.
+constexpr double kSafeWindow = kMaxViewport + 2 * kGuardPixels;
+
+// False when w <= 0 (possible inside the clip volume only at w == 0), or when the window position
+// is not inside the guard band (give or take rounding): clipping a triangle whose coordinates are
+// ~1e30 loses all precision, and its snapped vertices would overflow the fixed-point arithmetic.
+inline bool project(const Setup& s, const glm::dvec4& c, Projected& p) {
+    const double w = c.w;
+    if (!(w > 0.0)) return false;
+    p.inv_w = 1.0 / w;
+    p.xw = c.x * p.inv_w * s.half_w + s.half_w;
+    p.yw = c.y * p.inv_w * s.half_h + s.half_h;
+    if (!(std::fabs(p.xw) <= kSafeWindow && std::fabs(p.yw) <= kSafeWindow)) return false;
+    p.wz = c.z * p.inv_w * 0.5 + 0.5;
+    p.sx = int32_t(int64_t(std::floor(p.xw * double(kSubpixel) + 0.5)));
+    p.sy = int32_t(int64_t(std::floor(p.yw * double(kSubpixel) + 0.5)));
+    return true;
+}
+
+// Vertex outcodes: bits 0-5 outside one frustum plane, then the reasons a triangle cannot take the
+// fast path.
+constexpr uint32_t kOutsideMask = 0x3fu;
+constexpr uint32_t kNeedsClip = 1u << 6; // behind the near plane or beyond the guard band
+constexpr uint32_t kNotFinite = 1u << 7;
+constexpr uint32_t kBadW = 1u << 8; // w <= 0 although inside the clip volume (project fails)
+
+struct VertexOut {
+    Projected p; // valid when code has none of kNeedsClip, kNotFinite, kBadW
+    uint32_t code;
+};
+
+// Snaps one (already clipped and projected) triangle into `t` and `np`; false (and counted) when it
+// has no area, faces away (when culling) or covers no pixel centre.
+bool assemble(const Setup& s, const Projected* const* pv, const glm::vec3* const* nrm,
+              uint32_t prim, ScanTri& t, NormalPlane& np, TriangleCounts& counts) {
+    int64_t x[3], y[3];
     double wz[3], inv_w[3], xw[3], yw[3];
     for (int i = 0; i < 3; ++i) {
-        const double w = v[i].clip.w;
-        if (!(w > 0.0)) {
-            ++counts.dropped;
-            return;
-        }
-        inv_w[i] = 1.0 / w;
-        xw[i] = v[i].clip.x * inv_w[i] * s.half_w + s.half_w;
-        yw[i] = v[i].clip.y * inv_w[i] * s.half_h + s.half_h;
-        wz[i] = v[i].clip.z * inv_w[i] * 0.5 + 0.5;
-        t.x[i] = int64_t(std::floor(xw[i] * double(kSubpixel) + 0.5));
-        t.y[i] = int64_t(std::floor(yw[i] * double(kSubpixel) + 0.5));
+        xw[i] = pv[i]->xw;
+        yw[i] = pv[i]->yw;
+        wz[i] = pv[i]->wz;
+        inv_w[i] = pv[i]->inv_w;
+        x[i] = pv[i]->sx;
+        y[i] = pv[i]->sy;
     }
-    int64_t area2 = edge_function(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2]);
+    const int64_t area2 = edge_function(x[0], y[0], x[1], y[1], x[2], y[2]);
     if (area2 == 0) {
         ++counts.dropped;
-        return;
+        return false;
     }
     if (area2 < 0 && s.cull_backfaces) {
         ++counts.culled;
-        return;
+        return false;
     }
     if (area2 < 0) { // make it counter-clockwise; a back face keeps its own normals
-        std::swap(t.x[1], t.x[2]);
-        std::swap(t.y[1], t.y[2]);
-    }
-    // Attribute planes do not depend on the vertex order, so they use the unswapped vertices.
-    const PlaneFit fit(xw, yw);
-    t.z0 = wz[0];
-    t.x0 = xw[0];
-    t.y0 = yw[0];
-    fit.gradient(wz[0], wz[1], wz[2], t.dzdx, t.dzdy);
-    NormalPlane np;
-    np.x0 = float(xw[0]);
-    np.y0 = float(yw[0]);
-    np.prim = prim;
-    for (int c = 0; c < 3; ++c) {
-        double q[3];
-        for (int i = 0; i < 3; ++i)
-            q[i] = double(flat ? face_normal[c] : v[i].normal[c]) * inv_w[i];
-        double ddx, ddy;
-        fit.gradient(q[0], q[1], q[2], ddx, ddy);
-        // Relative to the float-rounded origin, so that q0 + dqdx (x - x0) is exact at vertex 0.
-        np.q0[c] = float(q[0] + ddx * (double(np.x0) - xw[0]) + ddy * (double(np.y0) - yw[0]));
-        np.dqdx[c] = float(ddx);
-        np.dqdy[c] = float(ddy);
-    }
-    // Edge i is opposite vertex i: from vertex i+1 to vertex i+2.
-    for (int i = 0; i < 3; ++i) {
-        const int a = (i + 1) % 3, b = (i + 2) % 3;
-        t.bias[i] = is_top_left(t.x[b] - t.x[a], t.y[b] - t.y[a]) ? 0 : 1;
+        std::swap(x[1], x[2]);
+        std::swap(y[1], y[2]);
     }
     // Pixel (px, py) has its centre at (256 px + 128, 256 py + 128).
-    const int64_t min_x = std::min({t.x[0], t.x[1], t.x[2]});
-    const int64_t max_x = std::max({t.x[0], t.x[1], t.x[2]});
-    const int64_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
-    const int64_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
+    const int64_t min_x = std::min({x[0], x[1], x[2]}), max_x = std::max({x[0], x[1], x[2]});
+    const int64_t min_y = std::min({y[0], y[1], y[2]}), max_y = std::max({y[0], y[1], y[2]});
     auto first_centre = [](int64_t v) { // smallest p with 256 p + 128 >= v
         const int64_t num = v - kSubpixel / 2;
         return num >= 0 ? (num + kSubpixel - 1) / kSubpixel : -((-num) / kSubpixel);
@@ -217,319 +214,268 @@ void emit_triangle(const Setup& s, const ClipVertex* v, uint32_t prim, bool flat
     const int64_t by1 = std::min<int64_t>(s.height - 1, last_centre(max_y));
     if (bx0 > bx1 || by0 > by1) {
         ++counts.culled; // covers no pixel centre
-        return;
+        return false;
+    }
+    for (int i = 0; i < 3; ++i) {
+        t.x[i] = int32_t(x[i]);
+        t.y[i] = int32_t(y[i]);
     }
     t.bx0 = int(bx0);
     t.bx1 = int(bx1);
     t.by0 = int(by0);
     t.by1 = int(by1);
-    out.push_back(t);
-    normals.push_back(np);
+    // Edge i is opposite vertex i: from vertex i+1 to vertex i+2.
+    t.bias = 0;
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, b = (i + 2) % 3;
+        if (!is_top_left(x[b] - x[a], y[b] - y[a])) t.bias |= 1u << i;
+    }
+    t.unused = 0;
+    // Attribute planes do not depend on the vertex order, so they use the unswapped vertices.
+    const PlaneFit fit(xw, yw);
+    t.z0 = wz[0];
+    t.x0 = xw[0];
+    t.y0 = yw[0];
+    fit.gradient(wz[0], wz[1], wz[2], t.dzdx, t.dzdy);
+    np.x0 = float(xw[0]);
+    np.y0 = float(yw[0]);
+    np.prim = prim;
+    for (int c = 0; c < 3; ++c) {
+        double q[3];
+        for (int i = 0; i < 3; ++i) q[i] = double((*nrm[i])[c]) * inv_w[i];
+        double ddx, ddy;
+        fit.gradient(q[0], q[1], q[2], ddx, ddy);
+        // Relative to the float-rounded origin, so that q0 + dqdx (x - x0) is exact at vertex 0.
+        np.q0[c] = float(q[0] + ddx * (double(np.x0) - xw[0]) + ddy * (double(np.y0) - yw[0]));
+        np.dqdx[c] = float(ddx);
+        np.dqdy[c] = float(ddy);
+    }
+    return true;
 }
 
 bool finite4(const glm::dvec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
-// Transforms, culls, clips and snaps triangles [begin, end).
-void setup_triangles(const Setup& s, const Mesh& mesh, const std::vector<glm::dvec4>& clip,
-                     const std::vector<glm::vec3>& eye_pos, const std::vector<glm::vec3>& eye_nrm,
-                     size_t begin, size_t end, std::vector<RasterTriangle>& out,
-                     std::vector<NormalPlane>& normals, TriangleCounts& counts) {
-    const bool flat = eye_nrm.empty();
+// Whether any pixel centre of tile [tx0, tx1] x [ty0, ty1] can be inside all three edges: each
+// edge function is affine, so its largest value over the tile's centres is at a corner.
+inline bool touches_tile(const ScanTri& t, int tx0, int ty0, int tx1, int ty1) {
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, b = (i + 2) % 3;
+        const int64_t dx = int64_t(t.x[b]) - t.x[a], dy = int64_t(t.y[b]) - t.y[a];
+        // E grows with y when dx > 0 and with x when dy < 0.
+        const int64_t px = int64_t(dy < 0 ? tx1 : tx0) * kSubpixel + kSubpixel / 2;
+        const int64_t py = int64_t(dx > 0 ? ty1 : ty0) * kSubpixel + kSubpixel / 2;
+        if (edge_function(t.x[a], t.y[a], t.x[b], t.y[b], px, py) - int64_t((t.bias >> i) & 1u) < 0)
+            return false;
+    }
+    return true;
+}
+
+// One chunk of input triangles after set-up: its tiles' entries (see ChunkBins) and the pieces of
+// its clipped triangles, which do not fit the one-slot-per-input-triangle arrays.
+struct ChunkOut {
+    std::vector<uint32_t> start, entries;
+    std::vector<uint64_t> pairs; // (tile << 32) | entry, in submission order
+    std::vector<ScanTri> overflow;
+    std::vector<NormalPlane> overflow_normals;
+    TriangleCounts counts;
+    size_t emitted = 0;          // set-up triangles in the per-input-triangle slots
+    size_t bad_index = SIZE_MAX; // first position in mesh.indices that is out of range
+};
+
+// An array of trivially copyable records that keeps its memory from frame to frame and never
+// initializes it (only binned slots are ever written and read).
+template <class T> struct Slots {
+    std::unique_ptr<T[]> data;
+    size_t capacity = 0;
+    T* reserve(size_t n) {
+        if (n > capacity) {
+            data.reset(new T[n]);
+            capacity = n;
+        }
+        return data.get();
+    }
+};
+
+struct VertexData {
+    std::vector<glm::dvec4> clip;
+    std::vector<glm::vec3> eye_pos, eye_nrm; // eye_pos only for meshes without normals
+    std::vector<VertexOut> out;
+};
+
+// Everything before scan conversion. Kept in a small pool between calls (see acquire_frame): a
+// frame's ~10 MB of set-up records freshly allocated would be freshly mapped by the kernel, and
+// those page faults cost as much as the set-up itself.
+struct Frame {
+    Setup s;
+    uint32_t ntri = 0;
+    Slots<ScanTri> tri_slots;        // by input triangle
+    Slots<NormalPlane> normal_slots; // by input triangle
+    ScanTri* tris = nullptr;
+    NormalPlane* normals = nullptr;
+    std::vector<ChunkOut> chunks; // only the first nchunks are in use
+    int nchunks = 0;
+    std::vector<ChunkBins> bins;               // one per chunk in use
+    std::vector<NormalPlane> overflow_normals; // by record - ntri
+    VertexData vd;
+};
+
+struct FramePool {
+    std::mutex lock;
+    std::vector<std::unique_ptr<Frame>> free;
+};
+
+FramePool& frame_pool() {
+    static auto* pool = new FramePool(); // never destroyed: may be used until exit
+    return *pool;
+}
+
+// A frame's scratch memory from the pool (concurrent calls each get their own), returned on
+// destruction. At most kPooledFrames are kept.
+constexpr size_t kPooledFrames = 4;
+struct FrameLease {
+    std::unique_ptr<Frame> f;
+    FrameLease() {
+        FramePool& p = frame_pool();
+        std::lock_guard<std::mutex> guard(p.lock);
+        if (!p.free.empty()) {
+            f = std::move(p.free.back());
+            p.free.pop_back();
+        }
+        if (!f) f = std::make_unique<Frame>();
+    }
+    ~FrameLease() {
+        FramePool& p = frame_pool();
+        std::lock_guard<std::mutex> guard(p.lock);
+        if (p.free.size() < kPooledFrames) p.free.push_back(std::move(f));
+    }
+    FrameLease(const FrameLease&) = delete;
+    FrameLease& operator=(const FrameLease&) = delete;
+    Frame& operator*() { return *f; }
+};
+
+// Sets up triangles [begin, end) and bins them to tiles.
+void setup_chunk(const Setup& s, const Mesh& mesh, const VertexData& vd, size_t begin, size_t end,
+                 Frame& f, ChunkOut& out) {
+    const bool flat = vd.eye_nrm.empty();
+    const size_t nv = mesh.positions.size();
+    const uint32_t ntri = f.ntri;
+    out.start.assign(size_t(s.ntiles) + 2, 0); // counts at [tile + 2], then offsets at [tile + 1]
+    out.overflow.clear();
+    out.overflow_normals.clear();
+    out.counts = TriangleCounts();
+    out.emitted = 0;
+    out.bad_index = SIZE_MAX;
+    std::vector<uint64_t>& pairs = out.pairs;
+    pairs.clear();
+    pairs.reserve((end - begin) + (end - begin) / 2);
+    auto bin = [&](const ScanTri& t, uint32_t entry) {
+        const int tx_lo = t.bx0 / kTileColumns, tx_hi = t.bx1 / kTileColumns;
+        const int ty_lo = t.by0 / kTileRows, ty_hi = t.by1 / kTileRows;
+        const bool single = tx_lo == tx_hi && ty_lo == ty_hi;
+        // A triangle is binned to the tiles its bounding box overlaps, except those its edges
+        // exclude: a long diagonal sliver would otherwise walk every row of every tile under it.
+        for (int ty = ty_lo; ty <= ty_hi; ++ty)
+            for (int tx = tx_lo; tx <= tx_hi; ++tx)
+                if (single || touches_tile(t, tx * kTileColumns, ty * kTileRows,
+                                           std::min(s.width, (tx + 1) * kTileColumns) - 1,
+                                           std::min(s.height, (ty + 1) * kTileRows) - 1)) {
+                    const uint32_t tile = uint32_t(ty * s.tiles_x + tx);
+                    ++out.start[tile + 2];
+                    pairs.push_back((uint64_t(tile) << 32) | entry);
+                }
+    };
     for (size_t tri = begin; tri < end; ++tri) {
         const uint32_t* idx = &mesh.indices[3 * tri];
-        ClipVertex v[3];
-        bool finite = true;
-        for (int i = 0; i < 3; ++i) {
-            v[i].clip = clip[idx[i]];
-            v[i].normal = flat ? glm::vec3(0.0f) : eye_nrm[idx[i]];
-            finite = finite && finite4(v[i].clip);
+        if (idx[0] >= nv || idx[1] >= nv || idx[2] >= nv) {
+            out.bad_index = 3 * tri + (idx[0] >= nv ? 0 : idx[1] >= nv ? 1 : 2);
+            return;
         }
-        if (!finite) {
-            ++counts.dropped;
+        const VertexOut* v[3] = {&vd.out[idx[0]], &vd.out[idx[1]], &vd.out[idx[2]]};
+        const uint32_t any = v[0]->code | v[1]->code | v[2]->code;
+        if (any & kNotFinite) {
+            ++out.counts.dropped;
             continue;
         }
         glm::vec3 face_normal(0.0f);
         if (flat) {
             // Face normal in eye space from the eye-space positions (counter-clockwise front).
-            const glm::vec3 e1 = eye_pos[idx[1]] - eye_pos[idx[0]];
-            const glm::vec3 e2 = eye_pos[idx[2]] - eye_pos[idx[0]];
+            const glm::vec3 e1 = vd.eye_pos[idx[1]] - vd.eye_pos[idx[0]];
+            const glm::vec3 e2 = vd.eye_pos[idx[2]] - vd.eye_pos[idx[0]];
             const glm::vec3 c = glm::cross(e1, e2);
             const float len2 = glm::dot(c, c);
             if (!(len2 > 0.0f) || !std::isfinite(len2)) {
-                ++counts.dropped;
+                ++out.counts.dropped;
                 continue;
             }
             face_normal = c * (1.0f / std::sqrt(len2));
         }
         // Trivial reject: all three outside one frustum plane.
-        using C = const glm::dvec4&;
-        auto all_outside = [&](auto d) {
-            return d(v[0].clip) < 0 && d(v[1].clip) < 0 && d(v[2].clip) < 0;
-        };
-        if (all_outside([](C c) { return c.w - c.x; }) ||
-            all_outside([](C c) { return c.w + c.x; }) ||
-            all_outside([](C c) { return c.w - c.y; }) ||
-            all_outside([](C c) { return c.w + c.y; }) ||
-            all_outside([](C c) { return c.w - c.z; }) ||
-            all_outside([](C c) { return c.w + c.z; })) {
-            ++counts.culled;
+        if (v[0]->code & v[1]->code & v[2]->code & kOutsideMask) {
+            ++out.counts.culled;
             continue;
         }
-        const double gx = s.guard_x, gy = s.guard_y;
-        auto near_d = [](C c) { return c.z + c.w; };
-        auto gx_hi = [gx](C c) { return gx * c.w - c.x; };
-        auto gx_lo = [gx](C c) { return gx * c.w + c.x; };
-        auto gy_hi = [gy](C c) { return gy * c.w - c.y; };
-        auto gy_lo = [gy](C c) { return gy * c.w + c.y; };
-        bool needs_clip = false;
-        for (int i = 0; i < 3; ++i) {
-            C c = v[i].clip;
-            needs_clip = needs_clip || near_d(c) < 0 || gx_hi(c) < 0 || gx_lo(c) < 0 ||
-                         gy_hi(c) < 0 || gy_lo(c) < 0;
-        }
-        if (!needs_clip) {
-            emit_triangle(s, v, uint32_t(tri), flat, face_normal, out, normals, counts);
+        if (any & kNeedsClip) {
+            ++out.counts.clipped;
+            ClipVertex a[9], b[9]; // up to 3 + 5 vertices after five planes
+            for (int i = 0; i < 3; ++i) {
+                a[i].clip = vd.clip[idx[i]];
+                a[i].normal = flat ? glm::vec3(0.0f) : vd.eye_nrm[idx[i]];
+            }
+            using C = const glm::dvec4&;
+            const double gx = s.guard_x, gy = s.guard_y;
+            int n = 3;
+            n = clip_polygon(a, n, b, [](C c) { return c.z + c.w; });
+            n = clip_polygon(b, n, a, [gx](C c) { return gx * c.w - c.x; });
+            n = clip_polygon(a, n, b, [gx](C c) { return gx * c.w + c.x; });
+            n = clip_polygon(b, n, a, [gy](C c) { return gy * c.w - c.y; });
+            n = clip_polygon(a, n, b, [gy](C c) { return gy * c.w + c.y; });
+            for (int i = 1; i + 1 < n; ++i) {
+                const ClipVertex* fan[3] = {&b[0], &b[i], &b[i + 1]};
+                Projected p[3];
+                bool ok = true;
+                for (int k = 0; k < 3 && ok; ++k) ok = project(s, fan[k]->clip, p[k]);
+                if (!ok) {
+                    ++out.counts.dropped;
+                    continue;
+                }
+                const Projected* pv[3] = {&p[0], &p[1], &p[2]};
+                const glm::vec3* nrm[3] = {flat ? &face_normal : &fan[0]->normal,
+                                           flat ? &face_normal : &fan[1]->normal,
+                                           flat ? &face_normal : &fan[2]->normal};
+                ScanTri t;
+                NormalPlane np;
+                if (assemble(s, pv, nrm, uint32_t(tri), t, np, out.counts)) {
+                    bin(t, ntri + uint32_t(out.overflow.size()));
+                    out.overflow.push_back(t);
+                    out.overflow_normals.push_back(np);
+                }
+            }
             continue;
         }
-        ++counts.clipped;
-        // Up to 3 + 5 vertices after five planes.
-        ClipVertex a[9], b[9];
-        int n = 3;
-        std::copy(v, v + 3, a);
-        n = clip_polygon(a, n, b, near_d);
-        n = clip_polygon(b, n, a, gx_hi);
-        n = clip_polygon(a, n, b, gx_lo);
-        n = clip_polygon(b, n, a, gy_hi);
-        n = clip_polygon(a, n, b, gy_lo);
-        for (int i = 1; i + 1 < n; ++i) {
-            ClipVertex fan[3] = {b[0], b[i], b[i + 1]};
-            emit_triangle(s, fan, uint32_t(tri), flat, face_normal, out, normals, counts);
+        if (any & kBadW) {
+            ++out.counts.dropped;
+            continue;
+        }
+        const Projected* pv[3] = {&v[0]->p, &v[1]->p, &v[2]->p};
+        const glm::vec3* nrm[3] = {flat ? &face_normal : &vd.eye_nrm[idx[0]],
+                                   flat ? &face_normal : &vd.eye_nrm[idx[1]],
+                                   flat ? &face_normal : &vd.eye_nrm[idx[2]]};
+        if (assemble(s, pv, nrm, uint32_t(tri), f.tris[tri], f.normals[tri], out.counts)) {
+            bin(f.tris[tri], uint32_t(tri));
+            ++out.emitted;
         }
     }
+    // Counting sort by tile, stable: entries of a tile stay in submission order.
+    std::vector<uint32_t>& st = out.start;
+    for (int t = 0; t < s.ntiles; ++t) st[t + 2] += st[t + 1];
+    out.entries.resize(pairs.size());
+    for (uint64_t p : pairs) out.entries[st[(p >> 32) + 1]++] = uint32_t(p);
+    st.pop_back(); // now st[tile] .. st[tile + 1]
 }
 
-// Whether any pixel centre of tile [tx0, tx1] x [ty0, ty1] can be inside all three edges: each
-// edge function is affine, so its largest value over the tile's centres is at a corner.
-inline bool touches_tile(const RasterTriangle& t, int tx0, int ty0, int tx1, int ty1) {
-    for (int i = 0; i < 3; ++i) {
-        const int a = (i + 1) % 3, b = (i + 2) % 3;
-        const int64_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
-        // E grows with y when dx > 0 and with x when dy < 0.
-        const int64_t px = int64_t(dy < 0 ? tx1 : tx0) * kSubpixel + kSubpixel / 2;
-        const int64_t py = int64_t(dx > 0 ? ty1 : ty0) * kSubpixel + kSubpixel / 2;
-        if (edge_function(t.x[a], t.y[a], t.x[b], t.y[b], px, py) - t.bias[i] < 0) return false;
-    }
-    return true;
-}
-
-// Floor division and remainder for b > 0: n = q b + r with 0 <= r < b.
-inline void floor_divmod(int64_t n, int64_t b, int64_t& q, int64_t& r) {
-    q = n / b;
-    r = n % b;
-    if (r < 0) {
-        q -= 1;
-        r += b;
-    }
-}
-
-// Where one edge's half-plane crosses a pixel row, tracked from row to row without division
-// (an exact integer DDA). With e the edge value at the row's first pixel and a its step per
-// pixel, the covered pixels k satisfy e + a k >= 0:
-//   a > 0: k >= bound = ceil(-e / a), kept as -e = bound a - rem, 0 <= rem < a;
-//   a < 0: k <= bound = floor(e / -a), kept as  e = bound (-a) + rem, 0 <= rem < -a;
-//   a = 0: all pixels or none, by the sign of e.
-// Moving down one row adds b to e, so bound moves by a quotient fixed per edge and one carry.
-struct EdgeWalk {
-    int64_t a = 0, e = 0, bound = 0, rem = 0, step_q = 0, step_r = 0;
-    void start(int64_t a_, int64_t e_, int64_t b) {
-        a = a_;
-        e = e_;
-        if (a > 0) {
-            floor_divmod(-e, a, bound, rem); // -e = bound a + rem: ceil needs rem folded in
-            if (rem != 0) {
-                bound += 1;
-                rem = a - rem;
-            }
-            floor_divmod(b, a, step_q, step_r);
-        } else if (a < 0) {
-            floor_divmod(e, -a, bound, rem);
-            floor_divmod(b, -a, step_q, step_r);
-        } else {
-            step_q = b;
-        }
-    }
-    void next_row() {
-        if (a > 0) { // -e' = -e - b = (bound - step_q) a - (rem + step_r)
-            bound -= step_q;
-            rem += step_r;
-            if (rem >= a) {
-                bound -= 1;
-                rem -= a;
-            }
-        } else if (a < 0) { // e' = e + b = (bound + step_q)(-a) + rem + step_r
-            bound += step_q;
-            rem += step_r;
-            if (rem >= -a) {
-                bound += 1;
-                rem += a;
-            }
-        } else {
-            e += step_q;
-        }
-    }
-    void clamp_span(int64_t& lo, int64_t& hi) const {
-        if (a > 0)
-            lo = std::max(lo, bound);
-        else if (a < 0)
-            hi = std::min(hi, bound);
-        else if (e < 0)
-            hi = -1;
-    }
-};
-
-// Scan-converts one triangle inside one tile: for each row, the exact span of covered pixel
-// centres from the three edge functions, then span(y, x_first, x_last, z_row) where the depth of
-// pixel x is z_row + dzdx ((x + 0.5) - x0). Long thin triangles cost their rows, not their
-// bounding box.
-template <class Span>
-void raster_in_tile(const RasterTriangle& t, int tx0, int ty0, int tx1, int ty1, Span&& span) {
-    const int x0 = std::max(t.bx0, tx0), x1 = std::min(t.bx1, tx1);
-    const int y0 = std::max(t.by0, ty0), y1 = std::min(t.by1, ty1);
-    if (x0 > x1 || y0 > y1) return;
-    const int64_t px0 = int64_t(x0) * kSubpixel + kSubpixel / 2;
-    const int64_t py0 = int64_t(y0) * kSubpixel + kSubpixel / 2;
-    EdgeWalk walk[3];
-    for (int i = 0; i < 3; ++i) {
-        const int a = (i + 1) % 3, b = (i + 2) % 3;
-        // Exact integers; the bias turns "> 0 or (== 0 and top-left)" into ">= 0".
-        const int64_t e = edge_function(t.x[a], t.y[a], t.x[b], t.y[b], px0, py0) - t.bias[i];
-        walk[i].start(-(t.y[b] - t.y[a]) * kSubpixel, e, (t.x[b] - t.x[a]) * kSubpixel);
-    }
-    const int64_t width = x1 - x0;
-    for (int y = y0; y <= y1; ++y) {
-        int64_t lo = 0, hi = width;
-        for (int i = 0; i < 3; ++i) walk[i].clamp_span(lo, hi);
-        if (lo <= hi) {
-            // Depth is affine in window space, evaluated from absolute pixel coordinates so that
-            // every tile computes the same bits.
-            const double z_row = t.z0 + t.dzdy * ((double(y) + 0.5) - t.y0);
-            span(y, x0 + int(lo), x0 + int(hi), z_row);
-        }
-        for (int i = 0; i < 3; ++i) walk[i].next_row();
-    }
-}
-
-// GL clamps window depth to [0, 1] after clipping (rounding can leave -1e-17 at the near plane).
-// Rounded to float first, then clamped: the same value (rounding is monotonic and keeps 0 and 1),
-// and the order the SIMD span uses.
-inline float window_depth(const RasterTriangle& t, double z_row, int x) {
-    const float z = float(z_row + t.dzdx * ((double(x) + 0.5) - t.x0));
-    const float lo = z > 0.0f ? z : 0.0f; // -0.0 -> +0.0
-    return lo < 1.0f ? lo : 1.0f;
-}
-
-// Depth test LESS over pixels [xa, xb] of one row: the first of equal depths wins. Four pixels a
-// step with SSE2 (part of x86-64), then one at a time; both compute z in double and round it to
-// float once, so they give the same bits.
-inline void depth_test_span(const RasterTriangle& t, double z_row, int xa, int xb, uint32_t record,
-                            float* depth, uint32_t* records) {
-    int x = xa;
-    const __m128d dzdx = _mm_set1_pd(t.dzdx), zr = _mm_set1_pd(z_row);
-    const __m128d offset = _mm_set1_pd(0.5), x0 = _mm_set1_pd(t.x0);
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-    const __m128i rec = _mm_set1_epi32(int(record));
-    // Pixel centres x + 0.5 as doubles, stepped by 4: exact, so the same values as in window_depth.
-    __m128d xl = _mm_add_pd(_mm_setr_pd(double(x), double(x) + 1.0), offset);
-    __m128d xh = _mm_add_pd(xl, _mm_set1_pd(2.0));
-    const __m128d four = _mm_set1_pd(4.0);
-    for (; x + 3 <= xb; x += 4, xl = _mm_add_pd(xl, four), xh = _mm_add_pd(xh, four)) {
-        const __m128d zl = _mm_add_pd(zr, _mm_mul_pd(dzdx, _mm_sub_pd(xl, x0)));
-        const __m128d zh = _mm_add_pd(zr, _mm_mul_pd(dzdx, _mm_sub_pd(xh, x0)));
-        // Operand order matters: max/min return the second operand on ties, so -0.0 becomes +0.0
-        // exactly as in window_depth.
-        __m128 z = _mm_movelh_ps(_mm_cvtpd_ps(zl), _mm_cvtpd_ps(zh));
-        z = _mm_min_ps(_mm_max_ps(z, zero), one);
-        const __m128 d = _mm_loadu_ps(depth + x);
-        const __m128 pass = _mm_cmplt_ps(z, d);
-        _mm_storeu_ps(depth + x, _mm_or_ps(_mm_and_ps(pass, z), _mm_andnot_ps(pass, d)));
-        const __m128i r = _mm_loadu_si128(reinterpret_cast<const __m128i*>(records + x));
-        const __m128i m = _mm_castps_si128(pass);
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(records + x),
-                         _mm_or_si128(_mm_and_si128(m, rec), _mm_andnot_si128(m, r)));
-    }
-    for (; x <= xb; ++x) {
-        const float z = window_depth(t, z_row, x);
-        if (z < depth[x]) {
-            depth[x] = z;
-            records[x] = record;
-        }
-    }
-}
-
-// Perspective-correct eye normal at pixel (x, y), normalized. Opposite vertex normals can cancel
-// to zero: the normal of vertex 0 stands in, and (0, 0, 1) if even that is zero.
-inline glm::vec3 resolve_normal(const NormalPlane& p, int x, int y) {
-    const float dx = (float(x) + 0.5f) - p.x0, dy = (float(y) + 0.5f) - p.y0;
-    glm::vec3 n(p.q0.x + p.dqdx.x * dx + p.dqdy.x * dy, p.q0.y + p.dqdx.y * dx + p.dqdy.y * dy,
-                p.q0.z + p.dqdx.z * dx + p.dqdy.z * dy);
-    float len2 = n.x * n.x + n.y * n.y + n.z * n.z;
-    if (!(len2 > 1e-30f) || !std::isfinite(len2)) {
-        n = p.q0;
-        len2 = n.x * n.x + n.y * n.y + n.z * n.z;
-        if (!(len2 > 1e-30f) || !std::isfinite(len2)) return {0.0f, 0.0f, 1.0f};
-    }
-    const float inv_len = 1.0f / std::sqrt(len2);
-    return {n.x * inv_len, n.y * inv_len, n.z * inv_len};
-}
-
-// resolve_normal over pixels [xa, xb) of row y, four at a time with SSE2 in the same operation
-// order; a group where a normal degenerates falls back to the scalar code.
-inline void resolve_run(const NormalPlane& p, int xa, int xb, int y, float* nx, float* ny,
-                        float* nz) {
-    int x = xa;
-    const float dy = (float(y) + 0.5f) - p.y0;
-    // q0 + dqdy dy is evaluated per lane in resolve_normal's order: (q0 + dqdx dx) + dqdy dy.
-    const __m128 dyv = _mm_set1_ps(dy), x0 = _mm_set1_ps(p.x0);
-    const __m128 q0[3] = {_mm_set1_ps(p.q0.x), _mm_set1_ps(p.q0.y), _mm_set1_ps(p.q0.z)};
-    const __m128 gx[3] = {_mm_set1_ps(p.dqdx.x), _mm_set1_ps(p.dqdx.y), _mm_set1_ps(p.dqdx.z)};
-    const __m128 gy[3] = {_mm_set1_ps(p.dqdy.x), _mm_set1_ps(p.dqdy.y), _mm_set1_ps(p.dqdy.z)};
-    __m128 xc = _mm_add_ps(_mm_setr_ps(float(x), float(x) + 1.0f, float(x) + 2.0f, float(x) + 3.0f),
-                           _mm_set1_ps(0.5f));
-    for (; x + 4 <= xb; x += 4, xc = _mm_add_ps(xc, _mm_set1_ps(4.0f))) {
-        const __m128 dx = _mm_sub_ps(xc, x0);
-        __m128 n[3];
-        for (int c = 0; c < 3; ++c)
-            n[c] = _mm_add_ps(_mm_add_ps(q0[c], _mm_mul_ps(gx[c], dx)), _mm_mul_ps(gy[c], dyv));
-        const __m128 len2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(n[0], n[0]), _mm_mul_ps(n[1], n[1])),
-                                       _mm_mul_ps(n[2], n[2]));
-        const __m128 ok = _mm_and_ps(_mm_cmpgt_ps(len2, _mm_set1_ps(1e-30f)),
-                                     _mm_cmplt_ps(len2, _mm_set1_ps(INFINITY)));
-        if (_mm_movemask_ps(ok) != 0xf) break; // rare: finish this run one pixel at a time
-        const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(len2));
-        _mm_storeu_ps(nx + x, _mm_mul_ps(n[0], inv));
-        _mm_storeu_ps(ny + x, _mm_mul_ps(n[1], inv));
-        _mm_storeu_ps(nz + x, _mm_mul_ps(n[2], inv));
-    }
-    for (; x < xb; ++x) {
-        const glm::vec3 n = resolve_normal(p, x, y);
-        nx[x] = n.x;
-        ny[x] = n.y;
-        nz[x] = n.z;
-    }
-}
-
-// Vertex stage, triangle set-up and binning: everything before scan conversion.
-struct Binned {
-    std::vector<RasterTriangle> tris;
-    std::vector<NormalPlane> normals; // one per triangle in tris
-    std::vector<uint32_t> tile_start, bins;
-    int tiles_x = 0, ntiles = 0;
-};
-
-Binned setup_and_bin(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
-                     const RasterParams& params, RasterStats& st) {
+void check_inputs(const Mesh& mesh, const RasterParams& params) {
     const int W = params.width, H = params.height;
     if (W < 1 || H < 1 || W > kMaxViewport || H > kMaxViewport)
         throw Error("rasterize: viewport " + std::to_string(W) + "x" + std::to_string(H) +
@@ -540,34 +486,30 @@ Binned setup_and_bin(const Mesh& mesh, const glm::mat4& view, const glm::mat4& p
     if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
         throw Error("rasterize: " + std::to_string(mesh.normals.size()) + " normals for " +
                     std::to_string(mesh.positions.size()) + " positions");
-    for (size_t i = 0; i < mesh.indices.size(); ++i)
-        if (mesh.indices[i] >= mesh.positions.size())
-            throw Error("rasterize: triangle " + std::to_string(i / 3) + " uses vertex " +
-                        std::to_string(mesh.indices[i]) + " of " +
-                        std::to_string(mesh.positions.size()));
-    if (size_t(W) * size_t(H) > (size_t(1) << 28))
+}
+
+[[noreturn]] void throw_bad_index(const Mesh& mesh, size_t i) {
+    throw Error("rasterize: triangle " + std::to_string(i / 3) + " uses vertex " +
+                std::to_string(mesh.indices[i]) + " of " + std::to_string(mesh.positions.size()));
+}
+
+void setup_and_bin(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
+                   const RasterParams& params, RasterStats& st, Frame& f) {
+    check_inputs(mesh, params);
+    const int W = params.width, H = params.height;
+    if (size_t(W) * size_t(H) > (size_t(1) << 28)) {
+        // A bad index is reported first (the set-up pass checks them where the size is valid).
+        for (size_t i = 0; i < mesh.indices.size(); ++i)
+            if (mesh.indices[i] >= mesh.positions.size()) throw_bad_index(mesh, i);
         throw Error("rasterize: viewport " + std::to_string(W) + "x" + std::to_string(H) +
                     " exceeds 2^28 pixels");
+    }
+    const size_t ntri = mesh.triangle_count();
+    if (ntri >= size_t(kNoRecord)) throw Error("rasterize: more than 2^32 - 2 triangles");
     const int threads = std::max(1, params.threads);
-    st.triangles_in = mesh.triangle_count();
+    st.triangles_in = ntri;
 
-    // Vertex stage.
-    const size_t nv = mesh.positions.size();
-    std::vector<glm::dvec4> clip(nv);
-    std::vector<glm::vec3> eye_pos(nv), eye_nrm(mesh.normals.empty() ? 0 : nv);
-    const glm::mat3 normal_matrix = glm::mat3(view); // lookAt is a rotation + translation
-    const glm::dmat4 view_d(view), projection_d(projection);
-    parallel_chunks(threads, int(nv), 8192, [&](int b, int e) {
-        for (int i = b; i < e; ++i) {
-            const glm::dvec4 eye = view_d * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0);
-            eye_pos[i] = glm::vec3(eye);
-            clip[i] = projection_d * eye;
-            if (!eye_nrm.empty()) eye_nrm[i] = normal_matrix * mesh.normals[i];
-        }
-    });
-
-    // Triangle set-up in fixed chunks, concatenated in chunk order.
-    Setup s;
+    Setup& s = f.s;
     s.width = W;
     s.height = H;
     s.half_w = 0.5 * W;
@@ -575,92 +517,284 @@ Binned setup_and_bin(const Mesh& mesh, const glm::mat4& view, const glm::mat4& p
     s.guard_x = 1.0 + 2.0 * kGuardPixels / W;
     s.guard_y = 1.0 + 2.0 * kGuardPixels / H;
     s.cull_backfaces = params.cull_backfaces;
-    const size_t ntri = mesh.triangle_count();
+    s.tiles_x = (W + kTileColumns - 1) / kTileColumns;
+    s.ntiles = s.tiles_x * ((H + kTileRows - 1) / kTileRows);
+
+    // Vertex stage: transform, outcodes, and the window position of every vertex that needs no
+    // clipping (each vertex is shared by about six triangles).
+    const size_t nv = mesh.positions.size();
+    VertexData& vd = f.vd;
+    vd.clip.resize(nv);
+    vd.out.resize(nv);
+    const bool flat = mesh.normals.empty();
+    vd.eye_pos.resize(flat ? nv : 0);
+    vd.eye_nrm.resize(flat ? 0 : nv);
+    const glm::mat3 normal_matrix = glm::mat3(view); // lookAt is a rotation + translation
+    const glm::dmat4 view_d(view), projection_d(projection);
+    parallel_chunks(threads, int(nv), kVertexChunk, [&](int b, int e) {
+        const double gx = s.guard_x, gy = s.guard_y;
+        for (int i = b; i < e; ++i) {
+            const glm::dvec4 eye = view_d * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0);
+            if (flat)
+                vd.eye_pos[i] = glm::vec3(eye);
+            else
+                vd.eye_nrm[i] = normal_matrix * mesh.normals[i];
+            const glm::dvec4 c = projection_d * eye;
+            vd.clip[i] = c;
+            VertexOut& o = vd.out[i];
+            if (!finite4(c)) {
+                o.code = kNotFinite;
+                continue;
+            }
+            uint32_t code = 0;
+            code |= (c.w - c.x < 0) ? 1u : 0u;
+            code |= (c.w + c.x < 0) ? 2u : 0u;
+            code |= (c.w - c.y < 0) ? 4u : 0u;
+            code |= (c.w + c.y < 0) ? 8u : 0u;
+            code |= (c.w - c.z < 0) ? 16u : 0u;
+            code |= (c.w + c.z < 0) ? 32u : 0u;
+            if (c.z + c.w < 0 || gx * c.w - c.x < 0 || gx * c.w + c.x < 0 || gy * c.w - c.y < 0 ||
+                gy * c.w + c.y < 0)
+                code |= kNeedsClip;
+            else if (!project(s, c, o.p))
+                code |= kBadW;
+            o.code = code;
+        }
+    });
+
+    // Triangle set-up and binning in fixed chunks; a triangle that needs no clipping fills the
+    // slot of its input index, so chunks need no concatenation.
+    f.ntri = uint32_t(ntri);
+    f.tris = f.tri_slots.reserve(std::max<size_t>(ntri, 1));
+    f.normals = f.normal_slots.reserve(std::max<size_t>(ntri, 1));
     const int nchunks = int((ntri + kTriangleChunk - 1) / kTriangleChunk);
-    std::vector<std::vector<RasterTriangle>> chunk_out(nchunks);
-    std::vector<std::vector<NormalPlane>> chunk_normals(nchunks);
-    std::vector<TriangleCounts> chunk_counts(nchunks);
+    f.nchunks = nchunks;
+    if (f.chunks.size() < size_t(nchunks)) f.chunks.resize(size_t(nchunks));
     parallel_chunks(threads, nchunks, 1, [&](int b, int e) {
         for (int c = b; c < e; ++c) {
             const size_t tb = size_t(c) * kTriangleChunk;
-            const size_t te = std::min(ntri, tb + kTriangleChunk);
-            chunk_out[c].reserve(te - tb);
-            chunk_normals[c].reserve(te - tb);
-            setup_triangles(s, mesh, clip, eye_pos, eye_nrm, tb, te, chunk_out[c], chunk_normals[c],
-                            chunk_counts[c]);
+            setup_chunk(s, mesh, vd, tb, std::min(ntri, tb + kTriangleChunk), f, f.chunks[c]);
         }
     });
-    Binned out;
-    std::vector<RasterTriangle>& tris = out.tris;
-    {
-        size_t total = 0;
-        for (auto& c : chunk_out) total += c.size();
-        tris.reserve(total);
-        out.normals.reserve(total);
-        for (int c = 0; c < nchunks; ++c) {
-            tris.insert(tris.end(), chunk_out[c].begin(), chunk_out[c].end());
-            out.normals.insert(out.normals.end(), chunk_normals[c].begin(), chunk_normals[c].end());
-            st.triangles_dropped += chunk_counts[c].dropped;
-            st.triangles_culled += chunk_counts[c].culled;
-            st.triangles_clipped += chunk_counts[c].clipped;
-        }
-        chunk_out.clear();
+    size_t overflow = 0;
+    for (int c = 0; c < nchunks; ++c) {
+        if (f.chunks[c].bad_index != SIZE_MAX) throw_bad_index(mesh, f.chunks[c].bad_index);
+        overflow += f.chunks[c].overflow.size();
     }
-    st.triangles_rasterized = tris.size();
-    if (tris.size() >= kNoRecord)
+    if (ntri + overflow >= size_t(kNoRecord))
         throw Error("rasterize: more than 2^32 - 1 triangles after clipping");
-
-    // Binning: a counting sort of (tile, triangle) pairs, triangles in submission order per tile.
-    const int tiles_x = (W + kTileColumns - 1) / kTileColumns,
-              tiles_y = (H + kTileRows - 1) / kTileRows;
-    const int ntiles = tiles_x * tiles_y;
-    out.tiles_x = tiles_x;
-    out.ntiles = ntiles;
-    std::vector<uint32_t>& tile_start = out.tile_start;
-    tile_start.assign(size_t(ntiles) + 1, 0);
-    // A triangle is binned to the tiles its bounding box overlaps, except those its edges exclude:
-    // a long diagonal sliver would otherwise walk every row of every tile under its box.
-    auto for_tiles = [&](const RasterTriangle& t, auto&& fn) {
-        const int tx_lo = t.bx0 / kTileColumns, tx_hi = t.bx1 / kTileColumns;
-        const int ty_lo = t.by0 / kTileRows, ty_hi = t.by1 / kTileRows;
-        const bool single = tx_lo == tx_hi && ty_lo == ty_hi;
-        for (int ty = ty_lo; ty <= ty_hi; ++ty)
-            for (int tx = tx_lo; tx <= tx_hi; ++tx)
-                if (single || touches_tile(t, tx * kTileColumns, ty * kTileRows,
-                                           std::min(W, (tx + 1) * kTileColumns) - 1,
-                                           std::min(H, (ty + 1) * kTileRows) - 1))
-                    fn(size_t(ty) * tiles_x + tx);
-    };
-    for (const RasterTriangle& t : tris) for_tiles(t, [&](size_t tile) { ++tile_start[tile + 1]; });
-    for (int i = 0; i < ntiles; ++i) tile_start[i + 1] += tile_start[i];
-    std::vector<uint32_t>& bins = out.bins;
-    bins.resize(tile_start[ntiles]);
-    {
-        std::vector<uint32_t> cursor(tile_start.begin(), tile_start.end() - 1);
-        for (uint32_t r = 0; r < tris.size(); ++r) {
-            for_tiles(tris[r], [&](size_t tile) { bins[cursor[tile]++] = r; });
-        }
+    f.bins.resize(size_t(nchunks));
+    f.overflow_normals.clear();
+    f.overflow_normals.reserve(overflow);
+    for (int c = 0; c < nchunks; ++c) {
+        ChunkOut& co = f.chunks[c];
+        f.bins[c] = {co.start.data(), co.entries.data(), co.overflow.data(),
+                     uint32_t(f.overflow_normals.size())};
+        f.overflow_normals.insert(f.overflow_normals.end(), co.overflow_normals.begin(),
+                                  co.overflow_normals.end());
+        st.triangles_dropped += co.counts.dropped;
+        st.triangles_culled += co.counts.culled;
+        st.triangles_clipped += co.counts.clipped;
+        st.triangles_rasterized += co.emitted + co.overflow.size();
     }
-    return out;
 }
 
-// Each tile is one task; its triangles are visited in submission order.
-template <class PerTile, class PerTriangle>
-void for_each_tile(int threads, int W, int H, const Binned& b, PerTile&& per_tile,
-                   PerTriangle&& per_triangle) {
-    parallel_chunks(threads, b.ntiles, 1, [&](int begin, int end) {
-        for (int tile = begin; tile < end; ++tile) {
-            const int tx0 = (tile % b.tiles_x) * kTileColumns, ty0 = (tile / b.tiles_x) * kTileRows;
-            const int tx1 = std::min(W, tx0 + kTileColumns) - 1,
-                      ty1 = std::min(H, ty0 + kTileRows) - 1;
-            per_tile(tx0, ty0, tx1, ty1);
-            for (uint32_t k = b.tile_start[tile]; k < b.tile_start[tile + 1]; ++k)
-                per_triangle(b.tris[b.bins[k]], b.bins[k], tx0, ty0, tx1, ty1);
+// The SSE4.1 kernels (the baseline: every x86-64 this project supports has SSE4.1).
+struct Sse41 {
+    // Span bounds of rows [0, nrows) (see EdgeRows), two rows per operation; lo > hi marks an
+    // empty row. Writes whole pairs of rows (the arrays hold kMaxRows).
+    static void row_spans(const EdgeRows& er, int nrows, double width, int32_t* lo, int32_t* hi) {
+        const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), w = _mm_set1_pd(width);
+        const __m128d lo_max = _mm_set1_pd(width + 1.0), hi_min = _mm_set1_pd(-1.0);
+        for (int k = 0; k < nrows; k += 2) {
+            const __m128d kk = _mm_add_pd(_mm_set1_pd(double(k)), _mm_setr_pd(0.0, 1.0));
+            __m128d l = zero, h = w;
+            for (int i = 0; i < 4; ++i) {
+                const __m128d d = _mm_set1_pd(er.d[i]);
+                const __m128d ek =
+                    _mm_add_pd(_mm_set1_pd(er.e[i]), _mm_mul_pd(kk, _mm_set1_pd(er.b[i])));
+                __m128d q = _mm_floor_pd(_mm_div_pd(ek, d));
+                const __m128d r = _mm_sub_pd(ek, _mm_mul_pd(q, d));
+                q = _mm_sub_pd(q, _mm_and_pd(_mm_cmplt_pd(r, zero), one));
+                q = _mm_add_pd(q, _mm_and_pd(_mm_cmpge_pd(r, d), one));
+                if (i < 2)
+                    l = _mm_max_pd(l, _mm_sub_pd(zero, q));
+                else
+                    h = _mm_min_pd(h, q);
+            }
+            l = _mm_min_pd(l, lo_max);
+            h = _mm_max_pd(h, hi_min);
+            _mm_storel_epi64(reinterpret_cast<__m128i*>(lo + k), _mm_cvtpd_epi32(l));
+            _mm_storel_epi64(reinterpret_cast<__m128i*>(hi + k), _mm_cvtpd_epi32(h));
         }
-    });
+    }
+
+    // row_depth for rows y0 + [0, nrows), two at a time (same operations per lane).
+    static void row_depths(const ScanTri& t, int y0, int nrows, double* z_row) {
+        const __m128d z0 = _mm_set1_pd(t.z0), dzdy = _mm_set1_pd(t.dzdy), ty0 = _mm_set1_pd(t.y0);
+        for (int k = 0; k < nrows; k += 2) {
+            const __m128d yc = _mm_add_pd(_mm_set1_pd(double(y0 + k)), _mm_setr_pd(0.5, 1.5));
+            _mm_store_pd(z_row + k, _mm_add_pd(z0, _mm_mul_pd(dzdy, _mm_sub_pd(yc, ty0))));
+        }
+    }
+
+    // A triangle's constants for its spans.
+    struct Tri {
+        __m128d dzdx, x0;
+        __m128i rec;
+        Tri(const ScanTri& t, uint32_t record)
+            : dzdx(_mm_set1_pd(t.dzdx)), x0(_mm_set1_pd(t.x0)), rec(_mm_set1_epi32(int(record))) {}
+    };
+
+    // Depth test LESS over pixels [xa, xb] of one row, the first of equal depths winning, in
+    // aligned blocks of four with the span as a lane mask: z in double from the pixel's absolute
+    // coordinate, rounded to float once, as window_depth computes it.
+    static void depth_span(const Tri& c, double z_row, int xa, int xb, float* depth,
+                           uint32_t* records) {
+        const __m128d zr = _mm_set1_pd(z_row), four = _mm_set1_pd(4.0);
+        const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+        const __m128i lo = _mm_set1_epi32(xa - 1), hi = _mm_set1_epi32(xb + 1);
+        int x = xa & ~3;
+        const __m128d fx = _mm_set1_pd(double(x));
+        // Pixel centres x + 0.5, exact in double.
+        __m128d xl = _mm_add_pd(fx, _mm_setr_pd(0.5, 1.5)),
+                xh = _mm_add_pd(fx, _mm_setr_pd(2.5, 3.5));
+        __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 1, 2, 3));
+        for (; x <= xb; x += 4) {
+            const __m128d zl = _mm_add_pd(zr, _mm_mul_pd(c.dzdx, _mm_sub_pd(xl, c.x0)));
+            const __m128d zh = _mm_add_pd(zr, _mm_mul_pd(c.dzdx, _mm_sub_pd(xh, c.x0)));
+            // Operand order matters: max/min return the second operand on ties, so -0.0 becomes
+            // +0.0 exactly as in window_depth.
+            __m128 z = _mm_movelh_ps(_mm_cvtpd_ps(zl), _mm_cvtpd_ps(zh));
+            z = _mm_min_ps(_mm_max_ps(z, zero), one);
+            const __m128 d = _mm_load_ps(depth + x);
+            const __m128i in = _mm_and_si128(_mm_cmpgt_epi32(xi, lo), _mm_cmplt_epi32(xi, hi));
+            const __m128 pass = _mm_and_ps(_mm_cmplt_ps(z, d), _mm_castsi128_ps(in));
+            _mm_store_ps(depth + x, _mm_blendv_ps(d, z, pass));
+            __m128i* rp = reinterpret_cast<__m128i*>(records + x);
+            _mm_store_si128(rp, _mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(_mm_load_si128(rp)),
+                                                               _mm_castsi128_ps(c.rec), pass)));
+            xl = _mm_add_pd(xl, four);
+            xh = _mm_add_pd(xh, four);
+            xi = _mm_add_epi32(xi, _mm_set1_epi32(4));
+        }
+    }
+
+    // Records -> normals and input triangles over pixels [xs, xe) of row y (aligned), four at a
+    // time: each distinct record of a block is evaluated on all lanes and blended in where it is.
+    static void resolve_row(const BandJob& j, int y, int xs, int xe) {
+        const size_t o = size_t(y) * j.stride;
+        float *nx = j.nx + o, *ny = j.ny + o, *nz = j.nz + o;
+        uint32_t* prim = j.prim + o;
+        const float fy = float(y) + 0.5f;
+        const __m128i none = _mm_set1_epi32(-1);
+        const __m128 tiny = _mm_set1_ps(1e-30f), inf = _mm_set1_ps(INFINITY),
+                     one = _mm_set1_ps(1.0f);
+        __m128 xc =
+            _mm_add_ps(_mm_setr_ps(float(xs), float(xs) + 1.0f, float(xs) + 2.0f, float(xs) + 3.0f),
+                       _mm_set1_ps(0.5f));
+        for (int x = xs; x < xe; x += 4, xc = _mm_add_ps(xc, _mm_set1_ps(4.0f))) {
+            const __m128i r = _mm_load_si128(reinterpret_cast<const __m128i*>(prim + x));
+            int live = ~_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(r, none))) & 0xf;
+            __m128 o0 = _mm_setzero_ps(), o1 = o0, o2 = o0;
+            __m128i op = r;
+            while (live) {
+                const uint32_t rec = prim[x + __builtin_ctz(unsigned(live))];
+                const __m128 m = _mm_castsi128_ps(_mm_cmpeq_epi32(r, _mm_set1_epi32(int(rec))));
+                const int mb = _mm_movemask_ps(m);
+                const NormalPlane& p = plane_of(j, rec);
+                const __m128 dx = _mm_sub_ps(xc, _mm_set1_ps(p.x0));
+                const __m128 dy = _mm_set1_ps(fy - p.y0);
+                __m128 n[3];
+                for (int c = 0; c < 3; ++c)
+                    n[c] = _mm_add_ps(
+                        _mm_add_ps(_mm_set1_ps(p.q0[c]), _mm_mul_ps(_mm_set1_ps(p.dqdx[c]), dx)),
+                        _mm_mul_ps(_mm_set1_ps(p.dqdy[c]), dy));
+                const __m128 len2 =
+                    _mm_add_ps(_mm_add_ps(_mm_mul_ps(n[0], n[0]), _mm_mul_ps(n[1], n[1])),
+                               _mm_mul_ps(n[2], n[2]));
+                const __m128 ok = _mm_and_ps(_mm_cmpgt_ps(len2, tiny), _mm_cmplt_ps(len2, inf));
+                if ((_mm_movemask_ps(ok) & mb) == mb) {
+                    const __m128 inv = _mm_div_ps(one, _mm_sqrt_ps(len2));
+                    o0 = _mm_blendv_ps(o0, _mm_mul_ps(n[0], inv), m);
+                    o1 = _mm_blendv_ps(o1, _mm_mul_ps(n[1], inv), m);
+                    o2 = _mm_blendv_ps(o2, _mm_mul_ps(n[2], inv), m);
+                } else { // rare: a normal that cancels to zero, one lane at a time
+                    alignas(16) float t0[4], t1[4], t2[4];
+                    _mm_store_ps(t0, o0);
+                    _mm_store_ps(t1, o1);
+                    _mm_store_ps(t2, o2);
+                    for (int l = 0; l < 4; ++l)
+                        if (mb >> l & 1) resolve_normal(p, x + l, y, t0[l], t1[l], t2[l]);
+                    o0 = _mm_load_ps(t0);
+                    o1 = _mm_load_ps(t1);
+                    o2 = _mm_load_ps(t2);
+                }
+                op = _mm_castps_si128(_mm_blendv_ps(
+                    _mm_castsi128_ps(op), _mm_castsi128_ps(_mm_set1_epi32(int(p.prim))), m));
+                live &= ~mb;
+            }
+            _mm_store_ps(nx + x, o0);
+            _mm_store_ps(ny + x, o1);
+            _mm_store_ps(nz + x, o2);
+            _mm_store_si128(reinterpret_cast<__m128i*>(prim + x), op);
+        }
+    }
+};
+
+using BandKernel = void (*)(const BandJob&);
+
+// The widest kernel this CPU (and OS) supports, or the one SSAO_RASTER_ISA names (sse4.1, avx2,
+// avx512) if the CPU has it: all give the same bits, so the choice is only a matter of speed.
+BandKernel pick_kernel(const char** name) {
+    static const int best = [] {
+        __builtin_cpu_init();
+        if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+            __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq"))
+            return 2;
+        return __builtin_cpu_supports("avx2") ? 1 : 0;
+    }();
+    int level = best;
+    if (const char* isa = std::getenv("SSAO_RASTER_ISA")) {
+        const std::string name(isa);
+        level = name == "sse4.1" ? 0 : name == "avx2" ? 1 : name == "avx512" ? 2 : best;
+        level = std::min(level, best);
+    }
+    static constexpr BandKernel kernels[3] = {band_sse41, band_avx2, band_avx512};
+    static constexpr const char* names[3] = {"sse4.1", "avx2", "avx512"};
+    if (name) *name = names[level];
+    return kernels[level];
+}
+
+BandJob band_job(const Frame& f, int tile) {
+    BandJob j;
+    j.width = f.s.width;
+    j.height = f.s.height;
+    j.tile = tile;
+    j.tx0 = (tile % f.s.tiles_x) * kTileColumns;
+    j.ty0 = (tile / f.s.tiles_x) * kTileRows;
+    j.tx1 = std::min(f.s.width, j.tx0 + kTileColumns) - 1;
+    j.ty1 = std::min(f.s.height, j.ty0 + kTileRows) - 1;
+    j.chunks = f.bins.data();
+    j.nchunks = int(f.bins.size());
+    j.tris = f.tris;
+    j.ntri = f.ntri;
+    j.normals = f.normals;
+    j.overflow_normals = f.overflow_normals.data();
+    j.stride = 0;
+    j.depth = nullptr;
+    j.prim = nullptr;
+    j.nx = j.ny = j.nz = nullptr;
+    return j;
 }
 
 } // namespace
+
+namespace raster_detail {
+void band_sse41(const BandJob& job) {
+    run_band<Sse41>(job);
+}
+} // namespace raster_detail
 
 GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                   const RasterParams& params, RasterStats* stats) {
@@ -673,74 +807,60 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
                const RasterParams& params, GBuffer& g, RasterStats* stats) {
     RasterStats st;
     const double t0 = now_ms();
-    const Binned binned = setup_and_bin(mesh, view, projection, params, st);
+    FrameLease lease;
+    Frame& f = *lease;
+    setup_and_bin(mesh, view, projection, params, st, f);
     const int W = params.width, H = params.height, threads = std::max(1, params.threads);
     for (FloatPlane* p : {&g.depth, &g.nx, &g.ny, &g.nz}) p->resize(W, H);
     g.prim_id.resize(W, H);
     const double t1 = now_ms();
     st.setup_ms = t1 - t0;
 
-    // Scan conversion. Until the resolve, prim_id holds the index of the visible set-up triangle
-    // (a visibility buffer), so overdraw costs no normal interpolation.
-    const size_t stride = g.depth.stride();
-    for_each_tile(
-        threads, W, H, binned,
-        [&](int tx0, int ty0, int tx1, int ty1) {
-            for (int y = ty0; y <= ty1; ++y) { // clear this tile's pixels (and the row padding)
-                const int xe = tx1 == W - 1 ? int(stride) : tx1 + 1;
-                std::fill(g.depth.row(y) + tx0, g.depth.row(y) + xe, 1.0f);
-                std::fill(g.prim_id.row(y) + tx0, g.prim_id.row(y) + xe, kNoRecord);
-            }
-        },
-        [&](const RasterTriangle& t, uint32_t record, int tx0, int ty0, int tx1, int ty1) {
-            raster_in_tile(t, tx0, ty0, tx1, ty1, [&](int y, int xa, int xb, double z_row) {
-                depth_test_span(t, z_row, xa, xb, record, g.depth.row(y), g.prim_id.row(y));
-            });
-        });
-    const double t2 = now_ms();
-    st.raster_ms = t2 - t1;
-
-    // Resolve: eye normals once per visible pixel, and set-up triangle -> input triangle.
-    parallel_chunks(threads, H, 16, [&](int b, int e) {
-        for (int y = b; y < e; ++y) {
-            float *nx = g.nx.row(y), *ny = g.ny.row(y), *nz = g.nz.row(y);
-            uint32_t* prim = g.prim_id.row(y);
-            // Runs of one triangle share its plane: four pixels a step with broadcast coefficients.
-            for (int x = 0; x < W;) {
-                const uint32_t record = prim[x];
-                int end = x + 1;
-                while (end < W && prim[end] == record) ++end;
-                if (record == kNoRecord) {
-                    std::fill(nx + x, nx + end, 0.0f);
-                    std::fill(ny + x, ny + end, 0.0f);
-                    std::fill(nz + x, nz + end, 0.0f);
-                } else {
-                    const NormalPlane& p = binned.normals[record];
-                    resolve_run(p, x, end, y, nx, ny, nz);
-                    std::fill(prim + x, prim + end, p.prim);
-                }
-                x = end;
-            }
-            for (size_t x = size_t(W); x < stride; ++x) nx[x] = ny[x] = nz[x] = 0.0f;
+    const BandKernel kernel = pick_kernel(&st.kernel);
+    parallel_chunks(threads, f.s.ntiles, 1, [&](int begin, int end) {
+        for (int tile = begin; tile < end; ++tile) {
+            BandJob j = band_job(f, tile);
+            j.stride = g.depth.stride();
+            j.depth = g.depth.data();
+            j.prim = g.prim_id.data();
+            j.nx = g.nx.data();
+            j.ny = g.ny.data();
+            j.nz = g.nz.data();
+            kernel(j);
         }
     });
-    st.resolve_ms = now_ms() - t2;
+    st.raster_ms = now_ms() - t1; // scan conversion and the resolve, fused per tile
     if (stats) *stats = st;
 }
 
 Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                                const RasterParams& params, RasterStats* stats) {
     RasterStats st;
-    const Binned binned = setup_and_bin(mesh, view, projection, params, st);
+    FrameLease lease;
+    Frame& f = *lease;
+    setup_and_bin(mesh, view, projection, params, st, f);
     Plane<uint32_t> count(params.width, params.height, 0u);
-    for_each_tile(
-        std::max(1, params.threads), params.width, params.height, binned, [](int, int, int, int) {},
-        [&](const RasterTriangle& t, uint32_t, int tx0, int ty0, int tx1, int ty1) {
-            raster_in_tile(t, tx0, ty0, tx1, ty1, [&](int y, int xa, int xb, double z_row) {
-                uint32_t* c = count.row(y);
-                for (int x = xa; x <= xb; ++x) c[x] += window_depth(t, z_row, x) < 1.0f;
-            });
-        });
+    parallel_chunks(std::max(1, params.threads), f.s.ntiles, 1, [&](int begin, int end) {
+        for (int tile = begin; tile < end; ++tile) {
+            const BandJob j = band_job(f, tile);
+            for (int c = 0; c < j.nchunks; ++c) {
+                const ChunkBins& cb = j.chunks[c];
+                for (uint32_t k = cb.start[tile]; k < cb.start[tile + 1]; ++k) {
+                    const uint32_t entry = cb.entries[k];
+                    const ScanTri& t = entry < j.ntri ? j.tris[entry] : cb.overflow[entry - j.ntri];
+                    auto rows = [&](int y0, int nrows, int x0, const int32_t* lo, const int32_t* hi,
+                                    const double* z_row) {
+                        for (int k = 0; k < nrows; ++k) {
+                            uint32_t* row = count.row(y0 + k);
+                            for (int x = x0 + lo[k]; x <= x0 + hi[k]; ++x)
+                                row[x] += window_depth(t, z_row[k], x) < 1.0f;
+                        }
+                    };
+                    raster_pair<Sse41>(t, j.tx0, j.ty0, j.tx1, j.ty1, rows);
+                }
+            }
+        }
+    });
     if (stats) *stats = st;
     return count;
 }

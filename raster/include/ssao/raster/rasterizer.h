@@ -33,7 +33,11 @@ struct RasterStats {
     size_t triangles_culled = 0;     // back faces (when culling) and fully outside the frustum
     size_t triangles_clipped = 0;    // crossed the near plane or the guard band
     size_t triangles_rasterized = 0; // after clipping
-    double setup_ms = 0, raster_ms = 0, resolve_ms = 0;
+    double setup_ms = 0, raster_ms = 0, resolve_ms = 0; // raster_ms includes the resolve (fused per
+                                                        // tile); resolve_ms stays 0
+    // The tile kernel's instruction set: "sse4.1", "avx2" or "avx512", the widest the CPU has unless
+    // the environment variable SSAO_RASTER_ISA names a narrower one. All give the same bits.
+    const char* kernel = "";
 };
 
 // Renders `mesh` (world space) with view and projection matrices (glm conventions). Depth test

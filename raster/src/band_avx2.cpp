@@ -1,0 +1,171 @@
+// The tile kernel with AVX2 (compiled with -mavx2 only, no FMA), chosen at run time. The same
+// expressions per lane as the SSE4.1 kernel, so the same bits.
+#include <immintrin.h>
+
+#include "band_kernel.h"
+
+namespace ssao::raster_detail {
+namespace {
+
+struct Avx2 {
+    // Span bounds of rows [0, nrows) (see EdgeRows), four rows per operation; lo > hi marks an
+    // empty row. Writes whole groups of four rows (the arrays hold kMaxRows).
+    static void row_spans(const EdgeRows& er, int nrows, double width, int32_t* lo, int32_t* hi) {
+        const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0),
+                      w = _mm256_set1_pd(width);
+        const __m256d lo_max = _mm256_set1_pd(width + 1.0), hi_min = _mm256_set1_pd(-1.0);
+        for (int k = 0; k < nrows; k += 4) {
+            const __m256d kk =
+                _mm256_add_pd(_mm256_set1_pd(double(k)), _mm256_setr_pd(0.0, 1.0, 2.0, 3.0));
+            __m256d l = zero, h = w;
+            for (int i = 0; i < 4; ++i) {
+                const __m256d d = _mm256_set1_pd(er.d[i]);
+                const __m256d ek = _mm256_add_pd(_mm256_set1_pd(er.e[i]),
+                                                 _mm256_mul_pd(kk, _mm256_set1_pd(er.b[i])));
+                __m256d q = _mm256_floor_pd(_mm256_div_pd(ek, d));
+                const __m256d r = _mm256_sub_pd(ek, _mm256_mul_pd(q, d));
+                q = _mm256_sub_pd(q, _mm256_and_pd(_mm256_cmp_pd(r, zero, _CMP_LT_OQ), one));
+                q = _mm256_add_pd(q, _mm256_and_pd(_mm256_cmp_pd(r, d, _CMP_GE_OQ), one));
+                if (i < 2)
+                    l = _mm256_max_pd(l, _mm256_sub_pd(zero, q));
+                else
+                    h = _mm256_min_pd(h, q);
+            }
+            l = _mm256_min_pd(l, lo_max);
+            h = _mm256_max_pd(h, hi_min);
+            _mm_store_si128(reinterpret_cast<__m128i*>(lo + k), _mm256_cvtpd_epi32(l));
+            _mm_store_si128(reinterpret_cast<__m128i*>(hi + k), _mm256_cvtpd_epi32(h));
+        }
+    }
+
+    // row_depth for rows y0 + [0, nrows), four at a time (same operations per lane).
+    static void row_depths(const ScanTri& t, int y0, int nrows, double* z_row) {
+        const __m256d z0 = _mm256_set1_pd(t.z0), dzdy = _mm256_set1_pd(t.dzdy),
+                      ty0 = _mm256_set1_pd(t.y0);
+        for (int k = 0; k < nrows; k += 4) {
+            const __m256d yc =
+                _mm256_add_pd(_mm256_set1_pd(double(y0 + k)), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
+            _mm256_store_pd(z_row + k,
+                            _mm256_add_pd(z0, _mm256_mul_pd(dzdy, _mm256_sub_pd(yc, ty0))));
+        }
+    }
+
+    // A triangle's constants for its spans.
+    struct Tri {
+        __m256d dzdx, x0;
+        __m256 rec;
+        Tri(const ScanTri& t, uint32_t record)
+            : dzdx(_mm256_set1_pd(t.dzdx)), x0(_mm256_set1_pd(t.x0)),
+              rec(_mm256_castsi256_ps(_mm256_set1_epi32(int(record)))) {}
+    };
+
+    // Depth test LESS over pixels [xa, xb] of one row in aligned blocks of eight, the span as a
+    // lane mask; z in double from the pixel's absolute coordinate, rounded to float once.
+    static void depth_span(const Tri& c, double z_row, int xa, int xb, float* depth,
+                           uint32_t* records) {
+        const __m256d zr = _mm256_set1_pd(z_row), eight = _mm256_set1_pd(8.0);
+        const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+        const __m256i lo = _mm256_set1_epi32(xa - 1), hi = _mm256_set1_epi32(xb + 1);
+        int x = xa & ~7;
+        const __m256d fx = _mm256_set1_pd(double(x));
+        __m256d xl = _mm256_add_pd(fx, _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
+        __m256d xh = _mm256_add_pd(fx, _mm256_setr_pd(4.5, 5.5, 6.5, 7.5));
+        __m256i xi =
+            _mm256_add_epi32(_mm256_set1_epi32(x), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+        for (; x <= xb; x += 8) {
+            const __m256d zl = _mm256_add_pd(zr, _mm256_mul_pd(c.dzdx, _mm256_sub_pd(xl, c.x0)));
+            const __m256d zh = _mm256_add_pd(zr, _mm256_mul_pd(c.dzdx, _mm256_sub_pd(xh, c.x0)));
+            __m256 z = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(zl)),
+                                            _mm256_cvtpd_ps(zh), 1);
+            z = _mm256_min_ps(_mm256_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
+            const __m256 d = _mm256_load_ps(depth + x);
+            const __m256i in =
+                _mm256_and_si256(_mm256_cmpgt_epi32(xi, lo), _mm256_cmpgt_epi32(hi, xi));
+            const __m256 pass =
+                _mm256_and_ps(_mm256_cmp_ps(z, d, _CMP_LT_OQ), _mm256_castsi256_ps(in));
+            _mm256_store_ps(depth + x, _mm256_blendv_ps(d, z, pass));
+            float* rp = reinterpret_cast<float*>(records + x);
+            _mm256_store_ps(rp, _mm256_blendv_ps(_mm256_load_ps(rp), c.rec, pass));
+            xl = _mm256_add_pd(xl, eight);
+            xh = _mm256_add_pd(xh, eight);
+            xi = _mm256_add_epi32(xi, _mm256_set1_epi32(8));
+        }
+    }
+
+    struct N3 {
+        __m256 x, y, z;
+    };
+    // Lanes `mask` of a block one at a time (a normal that cancels to zero): rare.
+    static __attribute__((noinline)) N3 patch(N3 o, const NormalPlane& p, int x, int y, int mask) {
+        alignas(32) float a[3][8];
+        _mm256_store_ps(a[0], o.x);
+        _mm256_store_ps(a[1], o.y);
+        _mm256_store_ps(a[2], o.z);
+        for (int l = 0; l < 8; ++l)
+            if (mask >> l & 1) resolve_normal(p, x + l, y, a[0][l], a[1][l], a[2][l]);
+        return {_mm256_load_ps(a[0]), _mm256_load_ps(a[1]), _mm256_load_ps(a[2])};
+    }
+
+    // Records -> normals and input triangles over pixels [xs, xe) of row y, eight at a time: each
+    // distinct record of a block is evaluated on all lanes and blended in where it is.
+    static void resolve_row(const BandJob& j, int y, int xs, int xe) {
+        const size_t o = size_t(y) * j.stride;
+        float *nx = j.nx + o, *ny = j.ny + o, *nz = j.nz + o;
+        uint32_t* prim = j.prim + o;
+        const float fy = float(y) + 0.5f;
+        const __m256i none = _mm256_set1_epi32(-1);
+        const __m256 tiny = _mm256_set1_ps(1e-30f), inf = _mm256_set1_ps(__builtin_inff()),
+                     one = _mm256_set1_ps(1.0f);
+        // Pixel centres float(x) + 0.5, exact.
+        __m256 xc = _mm256_add_ps(_mm256_set1_ps(float(xs)),
+                                  _mm256_setr_ps(0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 5.5f, 6.5f, 7.5f));
+        for (int x = xs; x < xe; x += 8, xc = _mm256_add_ps(xc, _mm256_set1_ps(8.0f))) {
+            const __m256i r = _mm256_load_si256(reinterpret_cast<const __m256i*>(prim + x));
+            int live = ~_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(r, none))) & 0xff;
+            N3 out = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
+            __m256 op = _mm256_castsi256_ps(r);
+            while (live) {
+                const uint32_t rec = prim[x + __builtin_ctz(unsigned(live))];
+                const __m256 m =
+                    _mm256_castsi256_ps(_mm256_cmpeq_epi32(r, _mm256_set1_epi32(int(rec))));
+                const int mb = _mm256_movemask_ps(m);
+                const NormalPlane& p = plane_of(j, rec);
+                const __m256 dx = _mm256_sub_ps(xc, _mm256_set1_ps(p.x0));
+                const __m256 dy = _mm256_set1_ps(fy - p.y0);
+                __m256 n[3];
+                for (int c = 0; c < 3; ++c)
+                    n[c] =
+                        _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(p.q0[c]),
+                                                    _mm256_mul_ps(_mm256_set1_ps(p.dqdx[c]), dx)),
+                                      _mm256_mul_ps(_mm256_set1_ps(p.dqdy[c]), dy));
+                const __m256 len2 = _mm256_add_ps(
+                    _mm256_add_ps(_mm256_mul_ps(n[0], n[0]), _mm256_mul_ps(n[1], n[1])),
+                    _mm256_mul_ps(n[2], n[2]));
+                const __m256 ok = _mm256_and_ps(_mm256_cmp_ps(len2, tiny, _CMP_GT_OQ),
+                                                _mm256_cmp_ps(len2, inf, _CMP_LT_OQ));
+                if ((_mm256_movemask_ps(ok) & mb) == mb) {
+                    const __m256 inv = _mm256_div_ps(one, _mm256_sqrt_ps(len2));
+                    out.x = _mm256_blendv_ps(out.x, _mm256_mul_ps(n[0], inv), m);
+                    out.y = _mm256_blendv_ps(out.y, _mm256_mul_ps(n[1], inv), m);
+                    out.z = _mm256_blendv_ps(out.z, _mm256_mul_ps(n[2], inv), m);
+                } else {
+                    out = patch(out, p, x, y, mb);
+                }
+                op = _mm256_blendv_ps(op, _mm256_castsi256_ps(_mm256_set1_epi32(int(p.prim))), m);
+                live &= ~mb;
+            }
+            _mm256_store_ps(nx + x, out.x);
+            _mm256_store_ps(ny + x, out.y);
+            _mm256_store_ps(nz + x, out.z);
+            _mm256_store_ps(reinterpret_cast<float*>(prim + x), op);
+        }
+    }
+};
+
+} // namespace
+
+void band_avx2(const BandJob& job) {
+    run_band<Avx2>(job);
+}
+
+} // namespace ssao::raster_detail

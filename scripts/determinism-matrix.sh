@@ -25,9 +25,12 @@ for b in "${builds[@]}"; do
   dir=$root/$name
   start=$SECONDS
   echo "--- $name: $($cxx --version | head -1), CMAKE_CXX_FLAGS_RELEASE='$flags'"
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
-        -DCMAKE_CXX_FLAGS_RELEASE="$flags" -DSSAO_BUILD_BENCH=OFF -DSSAO_GLSL=OFF >/dev/null
-  cmake --build "$dir" -j"$jobs" --target ssao_golden >/dev/null
+  mkdir -p "$dir"
+  # Build logs are shown only when a step fails (warnings included: the flags have -Wall -Wextra).
+  { cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
+          -DCMAKE_CXX_FLAGS_RELEASE="$flags" -DSSAO_BUILD_BENCH=OFF -DSSAO_GLSL=OFF &&
+    cmake --build "$dir" -j"$jobs" --target ssao_golden; } >"$dir/build.log" 2>&1 ||
+    { cat "$dir/build.log"; echo "determinism-matrix: $name failed to build" >&2; exit 1; }
   built=$SECONDS
   "$dir"/tool/golden/ssao_golden --matrix --set "$set_name"
   "$dir"/tool/golden/ssao_golden --repeat 100 --threads 3 --cases builtin_stairs

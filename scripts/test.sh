@@ -22,3 +22,8 @@ ctest --test-dir build/consumer --output-on-failure
 
 stage "determinism matrix: g++ -O2, g++ -O3 -march=native, clang++ -O2 (scripts/determinism-matrix.sh)"
 bash scripts/determinism-matrix.sh
+
+stage "ASan + UBSan build (g++) + the Catch2 suite under it, [heavy] skipped (scripts/sanitize.sh)"
+sanitize_start=$SECONDS
+bash scripts/sanitize.sh
+echo "sanitizer stage: $((SECONDS - sanitize_start)) s"

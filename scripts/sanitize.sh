@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# AddressSanitizer + UndefinedBehaviorSanitizer: builds the test suite and the `ssao` tool with
+# SSAO_SANITIZE=ON (g++; -fsanitize=address,undefined, UB is fatal) in build-asan, then runs the
+# whole Catch2 suite through ctest under them. Tests tagged [heavy] are skipped here (see
+# tests/test_hard_cases.cpp: the 8K frame); everything else runs. The tool is instrumented too,
+# so the tests that run it (tests/test_bad_input.cpp) check it as well.
+#   bash scripts/sanitize.sh            (called by scripts/test.sh)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${SSAO_ASAN_BUILD_DIR:-build-asan}
+jobs=${SSAO_JOBS:-$(nproc)}
+
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSSAO_SANITIZE=ON \
+  -DSSAO_BUILD_TESTS=ON -DSSAO_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build" -j"$jobs" --target ssao_tests ssao_cli
+
+# No suppressions: every report is ours to fix. abort_on_error makes a report fail the test.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:check_initialization_order=1:strict_init_order=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+
+# ctest has no Catch2 tags: the [heavy] test names become an exclusion pattern.
+heavy=$("$build/tests/ssao_tests" --list-test-names-only "[heavy]" | sed -e '/^$/d' \
+  -e 's/[][\\.^$*+?(){}|]/\\&/g' -e 's/^/^/' -e 's/$/$/' | paste -sd'|' -)
+echo "sanitizer run skips [heavy]: ${heavy:-(none)}"
+ctest --test-dir "$build/tests" --output-on-failure -j"$jobs" ${heavy:+-E "$heavy"}

@@ -20,6 +20,7 @@ builds=(
   "clang-O2|clang++|-O2 -DNDEBUG"
 )
 summary=()
+failed=0
 for b in "${builds[@]}"; do
   IFS='|' read -r name cxx flags <<<"$b"
   dir=$root/$name
@@ -27,15 +28,25 @@ for b in "${builds[@]}"; do
   echo "--- $name: $($cxx --version | head -1), CMAKE_CXX_FLAGS_RELEASE='$flags'"
   mkdir -p "$dir"
   # Build logs are shown only when a step fails (warnings included: the flags have -Wall -Wextra).
-  { cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
-          -DCMAKE_CXX_FLAGS_RELEASE="$flags" -DSSAO_BUILD_BENCH=OFF -DSSAO_GLSL=OFF &&
-    cmake --build "$dir" -j"$jobs" --target ssao_golden; } >"$dir/build.log" 2>&1 ||
-    { cat "$dir/build.log"; echo "determinism-matrix: $name failed to build" >&2; exit 1; }
+  # A failing build does not stop the others: every build's result is in the summary.
+  if ! { cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
+           -DCMAKE_CXX_FLAGS_RELEASE="$flags" -DSSAO_BUILD_BENCH=OFF -DSSAO_GLSL=OFF &&
+         cmake --build "$dir" -j"$jobs" --target ssao_golden; } >"$dir/build.log" 2>&1; then
+    cat "$dir/build.log"
+    summary+=("$name: FAILED TO BUILD (log above, $dir/build.log)")
+    failed=1
+    continue
+  fi
   built=$SECONDS
-  "$dir"/tool/golden/ssao_golden --matrix --set "$set_name"
-  "$dir"/tool/golden/ssao_golden --repeat 100 --threads 3 --cases builtin_stairs
-  summary+=("$name: build $((built - start)) s, matrix + repeat $((SECONDS - built)) s, all equal")
+  if "$dir"/tool/golden/ssao_golden --matrix --set "$set_name" &&
+     "$dir"/tool/golden/ssao_golden --repeat 100 --threads 3 --cases builtin_stairs; then
+    summary+=("$name: build $((built - start)) s, matrix + repeat $((SECONDS - built)) s, all equal")
+  else
+    summary+=("$name: build $((built - start)) s, DIFFERS from tests/golden/expected.txt (above)")
+    failed=1
+  fi
 done
 echo
 echo "determinism matrix ($set_name case set):"
 printf '  %s\n' "${summary[@]}"
+exit $failed

@@ -11,7 +11,7 @@ target_compile_definitions(ssao_golden PRIVATE
   SSAO_GOLDEN_OUTPUT_DIR="${CMAKE_BINARY_DIR}/tests/output/golden")
 
 # Every case once (auto kernel, all cores); every case in every cell of threads x kernels; and
-# 100 renders in one process that must give the same bytes.
+# 100 renders in one process, into one reused frame, that must give the same bytes.
 add_test(NAME golden.check COMMAND ssao_golden)
 add_test(NAME golden.matrix COMMAND ssao_golden --matrix)
 add_test(NAME golden.repeat COMMAND ssao_golden --repeat 100 --threads 3 --cases builtin_stairs)

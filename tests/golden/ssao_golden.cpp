@@ -122,14 +122,32 @@ std::string params_text(const SsaoParams& p) {
 // ---------------------------------------------------------------------------------------------
 // Rendering one case in one cell of the matrix.
 
+// A cell: the thread count, the SSAO kernel path, and the rasterizer's tile kernel (it has its own
+// CPUID dispatch, forced through SSAO_RASTER_ISA; nullptr leaves the environment as it was).
 struct Cell {
     int threads;
     KernelPath kernel;
+    const char* raster = nullptr;
     std::string name() const {
         return std::string(to_string(kernel)) + "-t" + std::to_string(threads);
     }
 };
-const Cell kReferenceCell{1, KernelPath::scalar};
+const Cell kReferenceCell{1, KernelPath::scalar, "sse4.1"};
+
+// The rasterizer reads SSAO_RASTER_ISA on every call; a cell without a choice gets the value the
+// process started with back.
+void select_raster_isa(const char* isa) {
+    static const std::optional<std::string> original = [] {
+        const char* v = std::getenv("SSAO_RASTER_ISA");
+        return v ? std::optional<std::string>(v) : std::nullopt;
+    }();
+    if (isa)
+        ::setenv("SSAO_RASTER_ISA", isa, 1);
+    else if (original)
+        ::setenv("SSAO_RASTER_ISA", original->c_str(), 1);
+    else
+        ::unsetenv("SSAO_RASTER_ISA");
+}
 
 // One buffer: float channels, or the primitive ids.
 struct Buffer {
@@ -158,17 +176,26 @@ struct Render {
     }
 };
 
-Render render(const Scene& scene, const Case& c, const Cell& cell) {
-    Render r;
+// Renders into `r`, reusing its buffers and `workspace` when the size matches (as the tool's
+// --repeat and the benchmarks do): repeated renders must not see what the previous one left.
+void render_into(const Scene& scene, const Case& c, const Cell& cell, Render& r,
+                 SsaoWorkspace& workspace, bool moved_camera = false) {
     r.camera = scene.camera;
+    if (moved_camera) r.camera.eye = 0.5f * (r.camera.eye + r.camera.target); // a closer view
     r.camera.width = c.width;
     r.camera.height = c.height;
-    r.frame = render_frame(scene.mesh, r.camera, c.params, cell.kernel, cell.threads);
+    select_raster_isa(cell.raster);
+    render_frame(scene.mesh, r.camera, c.params, cell.kernel, cell.threads, r.frame, workspace);
     SsaoParams depth_blur = c.params;
     depth_blur.blur = BlurMode::depth;
-    r.ao_depth =
-        blur_ao(r.frame.ao_raw, r.frame.gbuffer, make_projection(projection_matrix(r.camera)),
-                depth_blur, r.frame.path, cell.threads);
+    blur_ao(r.frame.ao_raw, r.frame.gbuffer, make_projection(projection_matrix(r.camera)),
+            depth_blur, r.frame.path, cell.threads, r.ao_depth, workspace);
+}
+
+Render render(const Scene& scene, const Case& c, const Cell& cell) {
+    Render r;
+    SsaoWorkspace workspace;
+    render_into(scene, c, cell, r, workspace);
     return r;
 }
 
@@ -485,7 +512,8 @@ void usage() {
         "modes:\n"
         "  (none)            render every case once and compare with tests/golden/expected.txt\n"
         "  --matrix          every case in every cell: threads 1, 2, 3, 8 x kernels scalar,\n"
-        "                    sse, avx2, avx512 (those this CPU runs)\n"
+        "                    sse, avx2, avx512 (those this CPU runs), each SSAO path with the\n"
+        "                    rasterizer's tile kernel of its ISA (SSAO_RASTER_ISA)\n"
         "  --repeat N        render each case N times in one process; all renders must give\n"
         "                    the same bytes, and the golden hashes\n"
         "  --update          rewrite tests/golden/expected.txt and tests/golden/png/ (use\n"
@@ -585,13 +613,20 @@ std::vector<std::string> shared_views_without_case() {
     return missing;
 }
 
+// Each SSAO path is paired with the rasterizer's tile kernel of the same ISA (the scalar SSAO
+// path with the SSE4.1 baseline): the G-buffer is checked in every cell, so every tile kernel
+// meets every thread count, and every SSAO path gets the G-buffer all tile kernels agree on.
 std::vector<Cell> matrix_cells() {
     std::vector<Cell> cells;
-    std::printf("matrix kernels:");
-    for (KernelPath k : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
+    std::printf("matrix kernels (ssao path/raster tile kernel):");
+    const std::pair<KernelPath, const char*> kernels[] = {{KernelPath::scalar, "sse4.1"},
+                                                          {KernelPath::sse, "sse4.1"},
+                                                          {KernelPath::avx2, "avx2"},
+                                                          {KernelPath::avx512, "avx512"}};
+    for (const auto& [k, raster] : kernels)
         if (kernel_path_supported(k)) {
-            std::printf(" %s", to_string(k));
-            for (int t : {1, 2, 3, 8}) cells.push_back({t, k});
+            std::printf(" %s/%s", to_string(k), raster);
+            for (int t : {1, 2, 3, 8}) cells.push_back({t, k, raster});
         } else {
             std::printf(" (%s: not on this CPU)", to_string(k));
         }
@@ -638,7 +673,8 @@ bool inputs_match(const Case& c, const Entry& e) {
 }
 
 bool is_reference(const Cell& cell) {
-    return cell.threads == kReferenceCell.threads && cell.kernel == kReferenceCell.kernel;
+    return cell.threads == kReferenceCell.threads && cell.kernel == kReferenceCell.kernel &&
+           cell.raster && std::strcmp(cell.raster, kReferenceCell.raster) == 0;
 }
 
 // Checks one case in every cell; returns the number of failures (mismatching buffers, repeats
@@ -658,8 +694,9 @@ int check_case(const Options& o, const Case& c, const Entry& e, const std::vecto
             if (const uint64_t g = golden_hash(c, e, b.name); b.hash() != g)
                 mismatches.emplace_back(&b, g);
         if (!mismatches.empty()) {
-            std::printf("  %s in cell %s (kernel %s ran):\n", c.name.c_str(), cell.name().c_str(),
-                        to_string(r.frame.path));
+            std::printf("  %s in cell %s (ssao kernel %s, raster %s):\n", c.name.c_str(),
+                        cell.name().c_str(), to_string(r.frame.path),
+                        cell.raster ? cell.raster : "auto");
             // A differing cell is diffed against the reference cell (rendered once, on demand).
             if (!is_reference(cell) && !reference) {
                 reference = render(scene, c, kReferenceCell);
@@ -669,10 +706,15 @@ int check_case(const Options& o, const Case& c, const Entry& e, const std::vecto
                 report_mismatch(o, c, cell, r, *b, g, is_reference(cell) ? nullptr : &*reference);
             bad += int(mismatches.size());
         }
-        // Repeated renders in this process must give these bytes again, not just the hash.
+        // Repeated renders in this process must give these bytes again, not just the hash: all
+        // into one frame and workspace, whose buffers keep the previous render's contents, and
+        // each after a render of another view into them, so that nothing stale can pass.
+        Render again;
+        SsaoWorkspace workspace;
         for (int rep = 1; rep < repeats; ++rep) {
-            const Render again = render(scene, c, cell);
-            ++renders;
+            render_into(scene, c, cell, again, workspace, true);
+            render_into(scene, c, cell, again, workspace);
+            renders += 2;
             const std::vector<Buffer> bb = again.buffers();
             for (size_t k = 0; k < bb.size(); ++k) {
                 const Buffer &a = bb[k], &f = buffers[k];

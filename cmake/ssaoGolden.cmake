@@ -4,7 +4,7 @@
 #   enable_testing()
 #   ssao_add_golden_test(NAME ball VIEW scenes/ball.view GOLDEN golden/ball
 #                        ARGS --width 160 --height 90 --samples 16 --radius 0.1
-#                        [TOLERANCE 1e-6] [EXECUTABLE path-to-ssao])
+#                        [TOLERANCE 1e-6] [EXECUTABLE path-to-ssao] [NO_UPDATE])
 #
 # and gets a ctest NAME that runs `ssao render VIEW ARGS --check GOLDEN [--tolerance T]`:
 # * VIEW is a .view or .scene file; VIEW and GOLDEN are relative to the calling folder.
@@ -23,7 +23,7 @@
 # Updating goldens is deliberate, never a side effect of a test: the target ssao_golden_update
 # (or ssao_golden_update_NAME, NAME as a C identifier, for the first test of each GOLDEN) renders
 # with that test's ARGS and copies the buffers over GOLDEN.*.exr (only those that exist, or all
-# four when none does). Review and commit them.
+# four when none does). Review and commit them. NO_UPDATE: no update target for this test.
 #
 # EXECUTABLE defaults to SSAO_EXECUTABLE, the installed `ssao` that ssaoConfig.cmake sets; in the
 # ssao build tree itself pass $<TARGET_FILE:ssao_cli>.
@@ -32,7 +32,7 @@ include_guard(GLOBAL)
 set(_SSAO_GOLDEN_UPDATE_SCRIPT ${CMAKE_CURRENT_LIST_FILE})
 
 function(ssao_add_golden_test)
-  cmake_parse_arguments(PARSE_ARGV 0 G "" "NAME;VIEW;GOLDEN;TOLERANCE;EXECUTABLE" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 0 G "NO_UPDATE" "NAME;VIEW;GOLDEN;TOLERANCE;EXECUTABLE" "ARGS")
   if(G_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "ssao_add_golden_test: unknown arguments ${G_UNPARSED_ARGUMENTS}")
   endif()
@@ -64,7 +64,7 @@ function(ssao_add_golden_test)
   # The deliberate update: render into the build folder, then copy over the golden files. One
   # update per golden prefix, so that two tests of one golden never write it at the same time.
   get_property(updated GLOBAL PROPERTY SSAO_GOLDEN_UPDATED_PREFIXES)
-  if(golden IN_LIST updated)
+  if(G_NO_UPDATE OR golden IN_LIST updated)
     return()
   endif()
   set_property(GLOBAL APPEND PROPERTY SSAO_GOLDEN_UPDATED_PREFIXES ${golden})

@@ -40,5 +40,5 @@ add_test(NAME tool.golden_function.setup
 set_tests_properties(tool.golden_function.setup PROPERTIES FIXTURES_SETUP golden_function)
 ssao_add_golden_test(NAME tool.golden_function VIEW views/stairs.view
                      GOLDEN ${_golden_fn_dir}/stairs ARGS ${_golden_fn_args}
-                     EXECUTABLE $<TARGET_FILE:ssao_cli>)
+                     EXECUTABLE $<TARGET_FILE:ssao_cli> NO_UPDATE)
 set_tests_properties(tool.golden_function PROPERTIES FIXTURES_REQUIRED golden_function)

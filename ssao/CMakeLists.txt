@@ -13,7 +13,9 @@ set_target_properties(ssao_ssao PROPERTIES EXPORT_NAME ssao)
 # scalar reference has no fused multiply-add, so neither may the SIMD twins.
 set_source_files_properties(src/ssao_sse41.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1")
 set_source_files_properties(src/ssao_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
-set_source_files_properties(src/ssao_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mno-fma")
+# AVX-512F implies FMA in LLVM (clang turns AVX-512F off under -mno-fma); -ffp-contract=off already
+# forbids fusing, and the intrinsics used are plain multiplies and adds.
+set_source_files_properties(src/ssao_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 target_include_directories(ssao_ssao PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ssao_ssao PUBLIC ssao::raster ssao::scenes PRIVATE TBB::tbb ssao_build_flags)

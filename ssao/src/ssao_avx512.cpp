@@ -1,6 +1,8 @@
 // The SSAO kernel and blurs compiled for one ISA (flags in ssao/CMakeLists.txt).
 // GCC 12 warns about _mm512_undefined_ps() inside its own intrinsics headers (GCC bug 105593).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #define SSAO_ISA_AVX512
 #include "ssao_simd.inl"
 

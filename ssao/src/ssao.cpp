@@ -49,6 +49,10 @@ Projection make_projection(const glm::mat4& m) {
         !std::isfinite(m[0][0]) || !std::isfinite(m[1][1]) || !std::isfinite(m[2][2]) ||
         !std::isfinite(m[3][2]))
         throw Error("SSAO needs a symmetric GL perspective projection (glm::perspective form)");
+    // 0 < near < far exactly when P22 < -1 and P32 < 0 (near = P32 / (P22 - 1), far = P32 / (P22 + 1));
+    // anything else puts the far plane behind the eye and the reconstruction divides by zero.
+    if (!(m[2][2] < -1.0f) || !(m[3][2] < 0.0f))
+        throw Error("SSAO needs a projection with 0 < near < far (P[2][2] < -1 and P[3][2] < 0)");
     Projection p;
     p.p00 = m[0][0];
     p.p11 = m[1][1];

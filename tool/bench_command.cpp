@@ -22,6 +22,7 @@
 #include "cli_args.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/raster/parallel.h"
+#include "ssao/raster/rasterizer.h"
 
 #ifndef SSAO_VERSION
 #define SSAO_VERSION "unknown"
@@ -322,6 +323,18 @@ std::string compiler_flags() {
     return r;
 }
 
+// The rasterizer's tile kernel (its own CPUID choice, narrowed by $SSAO_RASTER_ISA), as a 16 x 16
+// render of the room scene reports it.
+std::string raster_kernel(const Workload& w) {
+    Camera cam = w.scenes.front().camera;
+    cam.width = cam.height = 16;
+    RasterParams rp;
+    rp.width = rp.height = 16;
+    RasterStats stats;
+    rasterize(w.scenes.front().mesh, view_matrix(cam), projection_matrix(cam), rp, &stats);
+    return stats.kernel ? stats.kernel : "unknown";
+}
+
 std::vector<KernelPath> supported_paths() {
     std::vector<KernelPath> v;
     for (KernelPath p : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
@@ -584,6 +597,7 @@ int bench_command(int argc, char** argv) {
         all.push_back(&r);
     }
     const std::vector<KernelPath> supported = supported_paths();
+    const std::string raster = raster_kernel(results.front().w);
 
     if (o.json) {
         const auto jload = [](const std::vector<double>& v) {
@@ -612,6 +626,7 @@ int bench_command(int argc, char** argv) {
              ", \"os\": " + jstr(os_name()) +
              ",\n  \"kernel_requested\": " + jstr(to_string(o.kernel)) +
              ", \"kernel\": " + jstr(to_string(path)) + ", \"kernels_supported\": " + kernels +
+             ", \"raster_kernel\": " + jstr(raster) +
              ",\n  \"compiler\": {\"id\": " + jstr(SSAO_BENCH_COMPILER_ID) +
              ", \"version\": " + jstr(SSAO_BENCH_COMPILER_VERSION) +
              ", \"build_type\": " + jstr(SSAO_BENCH_BUILD_TYPE) +
@@ -624,9 +639,10 @@ int bench_command(int argc, char** argv) {
         s += "]}\n";
         std::fputs(s.c_str(), stdout);
     } else {
-        std::printf("ssao bench %s%s: %s, %d logical cores; kernel %s; %s %s %s (%s)\n",
+        std::printf("ssao bench %s%s: %s, %d logical cores; SSAO kernel %s, raster kernel %s; "
+                    "%s %s %s (%s)\n",
                     SSAO_VERSION, o.quick ? " --quick" : "", cpu_model().c_str(),
-                    hardware_threads(), to_string(path), SSAO_BENCH_COMPILER_ID,
+                    hardware_threads(), to_string(path), raster.c_str(), SSAO_BENCH_COMPILER_ID,
                     SSAO_BENCH_COMPILER_VERSION, SSAO_BENCH_BUILD_TYPE, compiler_flags().c_str());
         std::printf("%d warm-up + %d timed frames per item and thread count, every frame "
                     "checked; %.1f s wall, %.1f s CPU; load average %.2f before, %.2f after\n",

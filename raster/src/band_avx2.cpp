@@ -92,6 +92,66 @@ struct Avx2 {
         }
     }
 
+    static constexpr int kBlock = 8, kWindow = 16;
+
+    // The small-triangle path (see SmallEdges): a window of two blocks of eight pixels starting at
+    // wx, rows y0..y1, columns x0..x1.
+    static void small_pair(const ScanTri& t, const Tri& c, const SmallEdges& se, int wx, int x0,
+                           int x1, int y0, int y1, float* depth, uint32_t* records, size_t stride) {
+        const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+        __m256i e0[3], e1[3], b[3];
+        for (int i = 0; i < 3; ++i) {
+            e0[i] = _mm256_add_epi32(_mm256_set1_epi32(se.e[i]),
+                                     _mm256_mullo_epi32(iota, _mm256_set1_epi32(se.a[i])));
+            e1[i] = _mm256_add_epi32(e0[i], _mm256_set1_epi32(8 * se.a[i]));
+            b[i] = _mm256_set1_epi32(se.b[i]);
+        }
+        const __m256i col = _mm256_add_epi32(_mm256_set1_epi32(wx), iota);
+        const __m256i lo = _mm256_set1_epi32(x0 - 1), hi = _mm256_set1_epi32(x1 + 1);
+        const __m256i in0 =
+            _mm256_and_si256(_mm256_cmpgt_epi32(col, lo), _mm256_cmpgt_epi32(hi, col));
+        const __m256i col1 = _mm256_add_epi32(col, _mm256_set1_epi32(8));
+        const __m256i in1 =
+            _mm256_and_si256(_mm256_cmpgt_epi32(col1, lo), _mm256_cmpgt_epi32(hi, col1));
+        // The x part of the depth plane, dzdx ((x + 0.5) - x0), is the same on every row.
+        const __m256d xl =
+            _mm256_add_pd(_mm256_set1_pd(double(wx)), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
+        __m256d dz[4];
+        for (int h = 0; h < 4; ++h)
+            dz[h] = _mm256_mul_pd(c.dzdx,
+                                  _mm256_sub_pd(_mm256_add_pd(xl, _mm256_set1_pd(4.0 * h)), c.x0));
+        const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+        const bool two = !_mm256_testz_si256(in1, in1);
+        float* d = depth + size_t(y0) * stride + wx;
+        uint32_t* r = records + size_t(y0) * stride + wx;
+        auto block = [&](__m256d zr, __m256d zlo, __m256d zhi, const __m256i* e, __m256i in,
+                         float* dp, uint32_t* rp) {
+            const __m256i neg = _mm256_set1_epi32(-1);
+            const __m256i cover = _mm256_and_si256(
+                _mm256_and_si256(in, _mm256_cmpgt_epi32(e[0], neg)),
+                _mm256_and_si256(_mm256_cmpgt_epi32(e[1], neg), _mm256_cmpgt_epi32(e[2], neg)));
+            __m256 z = _mm256_insertf128_ps(
+                _mm256_castps128_ps256(_mm256_cvtpd_ps(_mm256_add_pd(zr, zlo))),
+                _mm256_cvtpd_ps(_mm256_add_pd(zr, zhi)), 1);
+            z = _mm256_min_ps(_mm256_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
+            const __m256 dv = _mm256_load_ps(dp);
+            const __m256 pass =
+                _mm256_and_ps(_mm256_cmp_ps(z, dv, _CMP_LT_OQ), _mm256_castsi256_ps(cover));
+            _mm256_store_ps(dp, _mm256_blendv_ps(dv, z, pass));
+            float* rf = reinterpret_cast<float*>(rp);
+            _mm256_store_ps(rf, _mm256_blendv_ps(_mm256_load_ps(rf), c.rec, pass));
+        };
+        for (int y = y0; y <= y1; ++y, d += stride, r += stride) {
+            const __m256d zr = _mm256_set1_pd(row_depth(t, y));
+            block(zr, dz[0], dz[1], e0, in0, d, r);
+            if (two) block(zr, dz[2], dz[3], e1, in1, d + 8, r + 8);
+            for (int i = 0; i < 3; ++i) {
+                e0[i] = _mm256_add_epi32(e0[i], b[i]);
+                e1[i] = _mm256_add_epi32(e1[i], b[i]);
+            }
+        }
+    }
+
     struct N3 {
         __m256 x, y, z;
     };

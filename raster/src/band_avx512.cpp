@@ -58,35 +58,98 @@ struct Avx512 {
     // A triangle's constants for its spans.
     struct Tri {
         __m512d dzdx, x0;
-        __m256i rec;
+        __m512i rec;
         Tri(const ScanTri& t, uint32_t record)
             : dzdx(_mm512_set1_pd(t.dzdx)), x0(_mm512_set1_pd(t.x0)),
-              rec(_mm256_set1_epi32(int(record))) {}
+              rec(_mm512_set1_epi32(int(record))) {}
     };
 
-    // Depth test LESS over pixels [xa, xb] of one row in aligned blocks of eight (eight doubles
-    // per operation), the span as a lane mask; z in double from the pixel's absolute coordinate,
+    // Depth test LESS over pixels [xa, xb] of one row in aligned blocks of sixteen (two times
+    // eight doubles), the span as a lane mask; z in double from the pixel's absolute coordinate,
     // rounded to float once.
     static void depth_span(const Tri& c, double z_row, int xa, int xb, float* depth,
                            uint32_t* records) {
-        const __m512d zr = _mm512_set1_pd(z_row), eight = _mm512_set1_pd(8.0);
-        const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-        int x = xa & ~7;
-        __m512d xc = _mm512_add_pd(_mm512_set1_pd(double(x)),
+        const __m512d zr = _mm512_set1_pd(z_row), sixteen = _mm512_set1_pd(16.0);
+        const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+        int x = xa & ~15;
+        __m512d xl = _mm512_add_pd(_mm512_set1_pd(double(x)),
                                    _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5));
-        unsigned lanes = 0xffu << (xa - x); // the first block starts at xa
-        for (;; x += 8, xc = _mm512_add_pd(xc, eight)) {
+        __m512d xh = _mm512_add_pd(xl, _mm512_set1_pd(8.0));
+        unsigned lanes = 0xffffu << (xa - x); // the first block starts at xa
+        for (;; x += 16, xl = _mm512_add_pd(xl, sixteen), xh = _mm512_add_pd(xh, sixteen)) {
             const int left = xb - x; // lanes [0, left] end the span
-            if (left < 7) lanes &= 0xffu >> (7 - left);
-            const __m512d z8 = _mm512_add_pd(zr, _mm512_mul_pd(c.dzdx, _mm512_sub_pd(xc, c.x0)));
-            __m256 z = _mm512_cvtpd_ps(z8);
-            z = _mm256_min_ps(_mm256_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
-            const __mmask8 pass =
-                __mmask8(_mm256_cmp_ps_mask(z, _mm256_load_ps(depth + x), _CMP_LT_OQ) & lanes);
-            _mm256_mask_store_ps(depth + x, pass, z);
-            _mm256_mask_store_epi32(records + x, pass, c.rec);
-            if (left < 8) break;
-            lanes = 0xffu;
+            if (left < 15) lanes &= 0xffffu >> (15 - left);
+            const __m512d zl = _mm512_add_pd(zr, _mm512_mul_pd(c.dzdx, _mm512_sub_pd(xl, c.x0)));
+            const __m512d zh = _mm512_add_pd(zr, _mm512_mul_pd(c.dzdx, _mm512_sub_pd(xh, c.x0)));
+            __m512 z = _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtpd_ps(zl)),
+                                          _mm512_cvtpd_ps(zh), 1);
+            z = _mm512_min_ps(_mm512_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
+            // Blend and store whole blocks: the next triangle often loads the same block (they
+            // share an edge), and a load cannot be forwarded from a masked store.
+            const __m512 d = _mm512_load_ps(depth + x);
+            const __mmask16 pass = __mmask16(_mm512_cmp_ps_mask(z, d, _CMP_LT_OQ) & lanes);
+            _mm512_store_ps(depth + x, _mm512_mask_blend_ps(pass, d, z));
+            _mm512_store_si512(
+                records + x, _mm512_mask_blend_epi32(pass, _mm512_load_si512(records + x), c.rec));
+            if (left < 16) break;
+            lanes = 0xffffu;
+        }
+    }
+
+    static constexpr int kBlock = 16, kWindow = 32;
+
+    // The small-triangle path (see SmallEdges): a window of two blocks of sixteen pixels starting
+    // at wx, rows y0..y1, columns x0..x1.
+    static void small_pair(const ScanTri& t, const Tri& c, const SmallEdges& se, int wx, int x0,
+                           int x1, int y0, int y1, float* depth, uint32_t* records, size_t stride) {
+        const __m512i iota =
+            _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+        __m512i e0[3], e1[3], b[3];
+        for (int i = 0; i < 3; ++i) {
+            e0[i] = _mm512_add_epi32(_mm512_set1_epi32(se.e[i]),
+                                     _mm512_mullo_epi32(iota, _mm512_set1_epi32(se.a[i])));
+            e1[i] = _mm512_add_epi32(e0[i], _mm512_set1_epi32(16 * se.a[i]));
+            b[i] = _mm512_set1_epi32(se.b[i]);
+        }
+        const __m512i col = _mm512_add_epi32(_mm512_set1_epi32(wx), iota);
+        const __m512i c0 = _mm512_set1_epi32(x0), c1 = _mm512_set1_epi32(x1);
+        const __mmask16 in0 = _mm512_cmpge_epi32_mask(col, c0) & _mm512_cmple_epi32_mask(col, c1);
+        const __m512i col1 = _mm512_add_epi32(col, _mm512_set1_epi32(16));
+        const __mmask16 in1 = _mm512_cmpge_epi32_mask(col1, c0) & _mm512_cmple_epi32_mask(col1, c1);
+        // The x part of the depth plane, dzdx ((x + 0.5) - x0), is the same on every row.
+        const __m512d xl = _mm512_add_pd(_mm512_set1_pd(double(wx)),
+                                         _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5));
+        __m512d dz[4];
+        for (int h = 0; h < 4; ++h)
+            dz[h] = _mm512_mul_pd(c.dzdx,
+                                  _mm512_sub_pd(_mm512_add_pd(xl, _mm512_set1_pd(8.0 * h)), c.x0));
+        const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+        const bool two = in1 != 0;
+        float* d = depth + size_t(y0) * stride + wx;
+        uint32_t* r = records + size_t(y0) * stride + wx;
+        auto block = [&](__m512d zr, __m512d lo, __m512d hi, const __m512i* e, __mmask16 in,
+                         float* dp, uint32_t* rp) {
+            const __m512i z0 = _mm512_setzero_si512();
+            const __mmask16 cover = in & _mm512_cmpge_epi32_mask(e[0], z0) &
+                                    _mm512_cmpge_epi32_mask(e[1], z0) &
+                                    _mm512_cmpge_epi32_mask(e[2], z0);
+            __m512 z =
+                _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtpd_ps(_mm512_add_pd(zr, lo))),
+                                   _mm512_cvtpd_ps(_mm512_add_pd(zr, hi)), 1);
+            z = _mm512_min_ps(_mm512_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
+            const __m512 dv = _mm512_load_ps(dp);
+            const __mmask16 pass = __mmask16(_mm512_cmp_ps_mask(z, dv, _CMP_LT_OQ) & cover);
+            _mm512_store_ps(dp, _mm512_mask_blend_ps(pass, dv, z));
+            _mm512_store_si512(rp, _mm512_mask_blend_epi32(pass, _mm512_load_si512(rp), c.rec));
+        };
+        for (int y = y0; y <= y1; ++y, d += stride, r += stride) {
+            const __m512d zr = _mm512_set1_pd(row_depth(t, y));
+            block(zr, dz[0], dz[1], e0, in0, d, r);
+            if (two) block(zr, dz[2], dz[3], e1, in1, d + 16, r + 16);
+            for (int i = 0; i < 3; ++i) {
+                e0[i] = _mm512_add_epi32(e0[i], b[i]);
+                e1[i] = _mm512_add_epi32(e1[i], b[i]);
+            }
         }
     }
 
@@ -105,8 +168,10 @@ struct Avx512 {
         return {_mm512_load_ps(a[0]), _mm512_load_ps(a[1]), _mm512_load_ps(a[2])};
     }
 
-    // Records -> normals and input triangles over pixels [xs, xe) of row y, sixteen at a time:
-    // each distinct record of a block is evaluated on all lanes and merged in where it is.
+    // Records -> normals and input triangles over pixels [xs, xe) of row y, sixteen at a time.
+    // A block's runs of equal records are found at once (a record differs from its left
+    // neighbour), so each run's plane is evaluated on all lanes and merged in where the run is,
+    // with no chain from one run to the next.
     static void resolve_row(const BandJob& j, int y, int xs, int xe) {
         const size_t o = size_t(y) * j.stride;
         float *nx = j.nx + o, *ny = j.ny + o, *nz = j.nz + o;
@@ -122,13 +187,16 @@ struct Avx512 {
                                          10.5f, 11.5f, 12.5f, 13.5f, 14.5f, 15.5f));
         for (int x = xs; x < xe; x += 16, xc = _mm512_add_ps(xc, _mm512_set1_ps(16.0f))) {
             const __m512i r = _mm512_load_si512(prim + x);
-            unsigned live = _mm512_cmpneq_epi32_mask(r, none);
+            const unsigned fg = _mm512_cmpneq_epi32_mask(r, none);
+            // Run starts: lane 0 and every lane whose record differs from the one on its left.
+            const unsigned starts = _mm512_cmpneq_epi32_mask(r, _mm512_alignr_epi32(r, r, 15)) | 1u;
             N3 out = {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps()};
             __m512i op = r;
-            while (live) {
-                const uint32_t rec = prim[x + __builtin_ctz(live)];
-                const __mmask16 m = _mm512_cmpeq_epi32_mask(r, _mm512_set1_epi32(int(rec)));
-                const NormalPlane& p = plane_of(j, rec);
+            for (unsigned todo = starts & fg; todo; todo &= todo - 1) {
+                const unsigned l = unsigned(__builtin_ctz(todo));
+                const unsigned after = starts & ~((2u << l) - 1u); // later starts
+                const __mmask16 m = __mmask16(((after ? after & -after : 0x10000u) - (1u << l)));
+                const NormalPlane& p = plane_of(j, prim[x + int(l)]);
                 const __m512 dx = _mm512_sub_ps(xc, _mm512_set1_ps(p.x0));
                 const __m512 dy = _mm512_set1_ps(fy - p.y0);
                 __m512 n[3];
@@ -151,7 +219,6 @@ struct Avx512 {
                     out = patch(out, p, x, y, m);
                 }
                 op = _mm512_mask_mov_epi32(op, m, _mm512_set1_epi32(int(p.prim)));
-                live &= ~unsigned(m);
             }
             _mm512_store_ps(nx + x, out.x);
             _mm512_store_ps(ny + x, out.y);

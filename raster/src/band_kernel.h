@@ -138,6 +138,35 @@ inline void raster_pair(const ScanTri& t, int tx0, int ty0, int tx1, int ty1, Ro
     rows(y0, nrows, x0, lo, hi, z_row);
 }
 
+// The small-triangle path: for a triangle with t.small whose columns inside the tile fit one
+// aligned window of Isa::kWindow (at most 32) pixels, the three edge functions are evaluated
+// directly on every pixel of the window, row after row, in int32 lanes: with vertex extents of at
+// most kSmallExtent = 64 pixels (2^14 in fixed point) and pixels at most 95 pixels from any vertex,
+// |e| < 2^14 * 2^14 + 2^14 * 2^14.6 < 2^30. The covered pixels are exactly those of raster_pair
+// (the same predicate e >= 0 on the same edge values), with no division and no branch per row.
+struct SmallEdges {
+    int32_t e[3]; // edge i (bias included) at the window's first pixel of the first row
+    int32_t a[3]; // per pixel to the right
+    int32_t b[3]; // per row up
+};
+
+template <class Isa>
+inline bool small_setup(const ScanTri& t, int x0, int x1, int y0, int& wx, SmallEdges& se) {
+    wx = x0 & ~(Isa::kBlock - 1);
+    if (!t.small || x1 - wx >= Isa::kWindow) return false;
+    const int64_t px = int64_t(wx) * kSubpixel + kSubpixel / 2;
+    const int64_t py = int64_t(y0) * kSubpixel + kSubpixel / 2;
+    for (int i = 0; i < 3; ++i) {
+        const int va = i == 2 ? 0 : i + 1, vb = i == 0 ? 2 : i - 1; // (i + 1) % 3, (i + 2) % 3
+        const int64_t ax = t.x[va], ay = t.y[va];
+        const int64_t dx = int64_t(t.x[vb]) - ax, dy = int64_t(t.y[vb]) - ay;
+        se.e[i] = int32_t(dx * (py - ay) - dy * (px - ax) - int64_t((t.bias >> i) & 1u));
+        se.a[i] = int32_t(-dy * kSubpixel);
+        se.b[i] = int32_t(dx * kSubpixel);
+    }
+    return true;
+}
+
 // GL clamps window depth to [0, 1] after clipping (rounding can leave -1e-17 at the near plane).
 // Rounded to float first, then clamped: the same value (rounding is monotonic and keeps 0 and 1),
 // and the order the SIMD spans use (max(z, 0) then min(., 1), which also turns -0.0 into +0.0).
@@ -218,6 +247,14 @@ template <class Isa> void run_band(const BandJob& j) {
             __builtin_prefetch(plane);
             __builtin_prefetch(plane + sizeof(NormalPlane) - 1);
             const typename Isa::Tri c(t, record);
+            const int x0 = imax(t.bx0, j.tx0), x1 = imin(t.bx1, j.tx1);
+            const int y0 = imax(t.by0, j.ty0), y1 = imin(t.by1, j.ty1);
+            int wx;
+            SmallEdges se;
+            if (x0 <= x1 && y0 <= y1 && small_setup<Isa>(t, x0, x1, y0, wx, se)) {
+                Isa::small_pair(t, c, se, wx, x0, x1, y0, y1, j.depth, j.prim, stride);
+                continue;
+            }
             raster_pair<Isa>(t, j.tx0, j.ty0, j.tx1, j.ty1,
                              [&](int y0, int nrows, int x0, const int32_t* lo, const int32_t* hi,
                                  const double* z_row) {

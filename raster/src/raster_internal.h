@@ -12,6 +12,9 @@ namespace ssao::raster_detail {
 constexpr int kSubpixelBits = 8;
 constexpr int64_t kSubpixel = int64_t(1) << kSubpixelBits;
 constexpr uint32_t kNoRecord = 0xffffffffu;
+// Triangles whose snapped vertices span at most this many pixels in x and in y may take the small-
+// triangle path: their edge functions over a 32-pixel window stay below 2^30, exact in int32.
+constexpr int kSmallExtent = 64;
 
 // What scan conversion needs of a triangle (88 bytes): snapped counter-clockwise vertices, the fill
 // rule, the pixel bounding box and the depth plane. Window depth is a plane through the unsnapped
@@ -21,7 +24,7 @@ struct ScanTri {
     int32_t x[3], y[3];         // window position in 1/256 pixel (|v| < 2^25 inside the guard band)
     int32_t bx0, bx1, by0, by1; // pixel bounding box, inclusive, clamped to the viewport
     uint32_t bias;              // bit i: edge i (opposite vertex i) is not top-left, so exclusive
-    uint32_t unused;
+    uint32_t small;             // 1: vertex extent at most kSmallExtent pixels (band_kernel.h)
     double z0, x0, y0, dzdx, dzdy;
 };
 

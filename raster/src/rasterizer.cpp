@@ -75,11 +75,18 @@ struct PlaneFit {
         : ax(xw[1] - xw[0]), ay(yw[1] - yw[0]), bx(xw[2] - xw[0]), by(yw[2] - yw[0]) {
         det = ax * by - bx * ay;
     }
-    void gradient(double v0, double v1, double v2, double& ddx, double& ddy) const {
+    // (d/dx, d/dy) of the plane through (v0, v1, v2): (az by - bz ay) / det and
+    // (ax bz - bx az) / det side by side in one register (one division instruction for two);
+    // both zero if either is not finite.
+    __m128d gradient(double v0, double v1, double v2) const {
+        if (det == 0.0) return _mm_setzero_pd();
         const double az = v1 - v0, bz = v2 - v0;
-        ddx = det != 0.0 ? (az * by - bz * ay) / det : 0.0;
-        ddy = det != 0.0 ? (ax * bz - bx * az) / det : 0.0;
-        if (!std::isfinite(ddx) || !std::isfinite(ddy)) ddx = ddy = 0.0;
+        const __m128d num = _mm_sub_pd(_mm_mul_pd(_mm_setr_pd(az, ax), _mm_setr_pd(by, bz)),
+                                       _mm_mul_pd(_mm_setr_pd(bz, bx), _mm_setr_pd(ay, az)));
+        const __m128d g = _mm_div_pd(num, _mm_set1_pd(det));
+        const __m128d magnitude = _mm_andnot_pd(_mm_set1_pd(-0.0), g);
+        const bool finite = _mm_movemask_pd(_mm_cmplt_pd(magnitude, _mm_set1_pd(INFINITY))) == 3;
+        return finite ? g : _mm_setzero_pd();
     }
 };
 
@@ -230,21 +237,24 @@ bool assemble(const Setup& s, const Projected* const* pv, const glm::vec3* const
         const int a = (i + 1) % 3, b = (i + 2) % 3;
         if (!is_top_left(x[b] - x[a], y[b] - y[a])) t.bias |= 1u << i;
     }
-    t.unused = 0;
+    t.small =
+        max_x - min_x <= kSmallExtent * kSubpixel && max_y - min_y <= kSmallExtent * kSubpixel;
     // Attribute planes do not depend on the vertex order, so they use the unswapped vertices.
     const PlaneFit fit(xw, yw);
     t.z0 = wz[0];
     t.x0 = xw[0];
     t.y0 = yw[0];
-    fit.gradient(wz[0], wz[1], wz[2], t.dzdx, t.dzdy);
+    const __m128d gz = fit.gradient(wz[0], wz[1], wz[2]);
+    t.dzdx = _mm_cvtsd_f64(gz);
+    t.dzdy = _mm_cvtsd_f64(_mm_unpackhi_pd(gz, gz));
     np.x0 = float(xw[0]);
     np.y0 = float(yw[0]);
     np.prim = prim;
     for (int c = 0; c < 3; ++c) {
         double q[3];
         for (int i = 0; i < 3; ++i) q[i] = double((*nrm[i])[c]) * inv_w[i];
-        double ddx, ddy;
-        fit.gradient(q[0], q[1], q[2], ddx, ddy);
+        const __m128d g = fit.gradient(q[0], q[1], q[2]);
+        const double ddx = _mm_cvtsd_f64(g), ddy = _mm_cvtsd_f64(_mm_unpackhi_pd(g, g));
         // Relative to the float-rounded origin, so that q0 + dqdx (x - x0) is exact at vertex 0.
         np.q0[c] = float(q[0] + ddx * (double(np.x0) - xw[0]) + ddy * (double(np.y0) - yw[0]));
         np.dqdx[c] = float(ddx);
@@ -677,6 +687,61 @@ struct Sse41 {
             xl = _mm_add_pd(xl, four);
             xh = _mm_add_pd(xh, four);
             xi = _mm_add_epi32(xi, _mm_set1_epi32(4));
+        }
+    }
+
+    static constexpr int kBlock = 4, kWindow = 8;
+
+    // The small-triangle path (see SmallEdges): a window of two blocks of four pixels starting at
+    // wx, rows y0..y1, columns x0..x1.
+    static void small_pair(const ScanTri& t, const Tri& c, const SmallEdges& se, int wx, int x0,
+                           int x1, int y0, int y1, float* depth, uint32_t* records, size_t stride) {
+        const __m128i iota = _mm_setr_epi32(0, 1, 2, 3);
+        __m128i e0[3], e1[3], b[3];
+        for (int i = 0; i < 3; ++i) {
+            e0[i] = _mm_add_epi32(_mm_set1_epi32(se.e[i]),
+                                  _mm_mullo_epi32(iota, _mm_set1_epi32(se.a[i])));
+            e1[i] = _mm_add_epi32(e0[i], _mm_set1_epi32(4 * se.a[i]));
+            b[i] = _mm_set1_epi32(se.b[i]);
+        }
+        const __m128i col = _mm_add_epi32(_mm_set1_epi32(wx), iota);
+        const __m128i lo = _mm_set1_epi32(x0 - 1), hi = _mm_set1_epi32(x1 + 1);
+        const __m128i in0 = _mm_and_si128(_mm_cmpgt_epi32(col, lo), _mm_cmplt_epi32(col, hi));
+        const __m128i col1 = _mm_add_epi32(col, _mm_set1_epi32(4));
+        const __m128i in1 = _mm_and_si128(_mm_cmpgt_epi32(col1, lo), _mm_cmplt_epi32(col1, hi));
+        // The x part of the depth plane, dzdx ((x + 0.5) - x0), is the same on every row.
+        const __m128d xl = _mm_add_pd(_mm_set1_pd(double(wx)), _mm_setr_pd(0.5, 1.5));
+        __m128d dz[4];
+        for (int h = 0; h < 4; ++h)
+            dz[h] = _mm_mul_pd(c.dzdx, _mm_sub_pd(_mm_add_pd(xl, _mm_set1_pd(2.0 * h)), c.x0));
+        const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+        const bool two = !_mm_testz_si128(in1, in1);
+        float* d = depth + size_t(y0) * stride + wx;
+        uint32_t* r = records + size_t(y0) * stride + wx;
+        auto block = [&](__m128d zr, __m128d zlo, __m128d zhi, const __m128i* e, __m128i in,
+                         float* dp, uint32_t* rp) {
+            const __m128i neg = _mm_set1_epi32(-1);
+            const __m128i cover = _mm_and_si128(
+                _mm_and_si128(in, _mm_cmpgt_epi32(e[0], neg)),
+                _mm_and_si128(_mm_cmpgt_epi32(e[1], neg), _mm_cmpgt_epi32(e[2], neg)));
+            __m128 z =
+                _mm_movelh_ps(_mm_cvtpd_ps(_mm_add_pd(zr, zlo)), _mm_cvtpd_ps(_mm_add_pd(zr, zhi)));
+            z = _mm_min_ps(_mm_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
+            const __m128 dv = _mm_load_ps(dp);
+            const __m128 pass = _mm_and_ps(_mm_cmplt_ps(z, dv), _mm_castsi128_ps(cover));
+            _mm_store_ps(dp, _mm_blendv_ps(dv, z, pass));
+            __m128i* rq = reinterpret_cast<__m128i*>(rp);
+            _mm_store_si128(rq, _mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(_mm_load_si128(rq)),
+                                                               _mm_castsi128_ps(c.rec), pass)));
+        };
+        for (int y = y0; y <= y1; ++y, d += stride, r += stride) {
+            const __m128d zr = _mm_set1_pd(row_depth(t, y));
+            block(zr, dz[0], dz[1], e0, in0, d, r);
+            if (two) block(zr, dz[2], dz[3], e1, in1, d + 4, r + 4);
+            for (int i = 0; i < 3; ++i) {
+                e0[i] = _mm_add_epi32(e0[i], b[i]);
+                e1[i] = _mm_add_epi32(e1[i], b[i]);
+            }
         }
     }
 

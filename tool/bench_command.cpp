@@ -57,7 +57,7 @@ constexpr int kExitInvalid = 4;
 struct Repeats {
     int warmup, timed;
 };
-constexpr Repeats kFull{2, 15}, kQuick{1, 3};
+constexpr Repeats kFull{2, 21}, kQuick{1, 3};
 
 struct BenchOptions {
     int threads = 0; // multi-thread count; 0 = all cores
@@ -238,11 +238,16 @@ Result run_workload(Workload w, int threads_mt, KernelPath kernel, Repeats rep,
     Result res;
     res.w = std::move(w);
     res.problems = workload::check_scene_files(res.w);
-    for (int threads : {1, threads_mt})
-        for (const Item& item : res.w.items)
-            res.runs.push_back(run_item(res.w, item, threads, kernel, rep, progress));
-    std::vector<double> st, mt;
+    // Item by item, at 1 thread and then at the multi-thread count, so that a change of the
+    // machine's load during the run hits both scores alike. Stored as all single-thread runs, then
+    // all multi-thread runs.
     const size_t n = res.w.items.size();
+    res.runs.resize(2 * n);
+    for (size_t i = 0; i < n; ++i) {
+        res.runs[i] = run_item(res.w, res.w.items[i], 1, kernel, rep, progress);
+        res.runs[n + i] = run_item(res.w, res.w.items[i], threads_mt, kernel, rep, progress);
+    }
+    std::vector<double> st, mt;
     for (size_t i = 0; i < res.runs.size(); ++i) {
         const Run& r = res.runs[i];
         (i < n ? st : mt).push_back(r.frame_s.median);

@@ -92,88 +92,94 @@ struct Avx2 {
         }
     }
 
-    static constexpr int kBlock = 8, kWindow = 16;
+    static constexpr int kBlock = 8, kWindow = 32;
 
-    // The small-triangle path (see SmallEdges): a window of two blocks of eight pixels starting at
-    // wx, rows y0..y1, columns x0..x1.
+    // The small-triangle path (see SmallEdges): up to four blocks of eight pixels starting at wx,
+    // rows y0..y1, columns x0..x1.
     static void small_pair(const ScanTri& t, const Tri& c, const SmallEdges& se, int wx, int x0,
                            int x1, int y0, int y1, float* depth, uint32_t* records, size_t stride) {
+        const int nb = (x1 - wx) / 8 + 1;
         const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-        __m256i e0[3], e1[3], b[3];
+        __m256i e[3], b[3], step[3];
         for (int i = 0; i < 3; ++i) {
-            e0[i] = _mm256_add_epi32(_mm256_set1_epi32(se.e[i]),
-                                     _mm256_mullo_epi32(iota, _mm256_set1_epi32(se.a[i])));
-            e1[i] = _mm256_add_epi32(e0[i], _mm256_set1_epi32(8 * se.a[i]));
+            e[i] = _mm256_add_epi32(_mm256_set1_epi32(se.e[i]),
+                                    _mm256_mullo_epi32(iota, _mm256_set1_epi32(se.a[i])));
+            step[i] = _mm256_set1_epi32(8 * se.a[i]);
             b[i] = _mm256_set1_epi32(se.b[i]);
         }
-        const __m256i col = _mm256_add_epi32(_mm256_set1_epi32(wx), iota);
+        // Per block: the columns inside [x0, x1], and the x part of the depth plane,
+        // dzdx ((x + 0.5) - x0), which is the same on every row.
+        __m256i in[4];
+        __m256d dz[4][2];
         const __m256i lo = _mm256_set1_epi32(x0 - 1), hi = _mm256_set1_epi32(x1 + 1);
-        const __m256i in0 =
-            _mm256_and_si256(_mm256_cmpgt_epi32(col, lo), _mm256_cmpgt_epi32(hi, col));
-        const __m256i col1 = _mm256_add_epi32(col, _mm256_set1_epi32(8));
-        const __m256i in1 =
-            _mm256_and_si256(_mm256_cmpgt_epi32(col1, lo), _mm256_cmpgt_epi32(hi, col1));
-        // The x part of the depth plane, dzdx ((x + 0.5) - x0), is the same on every row.
         const __m256d xl =
             _mm256_add_pd(_mm256_set1_pd(double(wx)), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
-        __m256d dz[4];
-        for (int h = 0; h < 4; ++h)
-            dz[h] = _mm256_mul_pd(c.dzdx,
-                                  _mm256_sub_pd(_mm256_add_pd(xl, _mm256_set1_pd(4.0 * h)), c.x0));
+        for (int k = 0; k < nb; ++k) {
+            const __m256i col = _mm256_add_epi32(_mm256_set1_epi32(wx + 8 * k), iota);
+            in[k] = _mm256_and_si256(_mm256_cmpgt_epi32(col, lo), _mm256_cmpgt_epi32(hi, col));
+            for (int h = 0; h < 2; ++h)
+                dz[k][h] = _mm256_mul_pd(
+                    c.dzdx,
+                    _mm256_sub_pd(_mm256_add_pd(xl, _mm256_set1_pd(8.0 * k + 4.0 * h)), c.x0));
+        }
         const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-        const bool two = !_mm256_testz_si256(in1, in1);
+        const __m256i neg = _mm256_set1_epi32(-1);
         float* d = depth + size_t(y0) * stride + wx;
         uint32_t* r = records + size_t(y0) * stride + wx;
-        auto block = [&](__m256d zr, __m256d zlo, __m256d zhi, const __m256i* e, __m256i in,
-                         float* dp, uint32_t* rp) {
-            const __m256i neg = _mm256_set1_epi32(-1);
-            const __m256i cover = _mm256_and_si256(
-                _mm256_and_si256(in, _mm256_cmpgt_epi32(e[0], neg)),
-                _mm256_and_si256(_mm256_cmpgt_epi32(e[1], neg), _mm256_cmpgt_epi32(e[2], neg)));
-            __m256 z = _mm256_insertf128_ps(
-                _mm256_castps128_ps256(_mm256_cvtpd_ps(_mm256_add_pd(zr, zlo))),
-                _mm256_cvtpd_ps(_mm256_add_pd(zr, zhi)), 1);
-            z = _mm256_min_ps(_mm256_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
-            const __m256 dv = _mm256_load_ps(dp);
-            const __m256 pass =
-                _mm256_and_ps(_mm256_cmp_ps(z, dv, _CMP_LT_OQ), _mm256_castsi256_ps(cover));
-            _mm256_store_ps(dp, _mm256_blendv_ps(dv, z, pass));
-            float* rf = reinterpret_cast<float*>(rp);
-            _mm256_store_ps(rf, _mm256_blendv_ps(_mm256_load_ps(rf), c.rec, pass));
-        };
         for (int y = y0; y <= y1; ++y, d += stride, r += stride) {
             const __m256d zr = _mm256_set1_pd(row_depth(t, y));
-            block(zr, dz[0], dz[1], e0, in0, d, r);
-            if (two) block(zr, dz[2], dz[3], e1, in1, d + 8, r + 8);
-            for (int i = 0; i < 3; ++i) {
-                e0[i] = _mm256_add_epi32(e0[i], b[i]);
-                e1[i] = _mm256_add_epi32(e1[i], b[i]);
+            __m256i ek[3] = {e[0], e[1], e[2]};
+            for (int k = 0; k < nb; ++k) {
+                const __m256i cover =
+                    _mm256_and_si256(_mm256_and_si256(in[k], _mm256_cmpgt_epi32(ek[0], neg)),
+                                     _mm256_and_si256(_mm256_cmpgt_epi32(ek[1], neg),
+                                                      _mm256_cmpgt_epi32(ek[2], neg)));
+                __m256 z = _mm256_insertf128_ps(
+                    _mm256_castps128_ps256(_mm256_cvtpd_ps(_mm256_add_pd(zr, dz[k][0]))),
+                    _mm256_cvtpd_ps(_mm256_add_pd(zr, dz[k][1])), 1);
+                z = _mm256_min_ps(_mm256_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
+                float* dp = d + 8 * k;
+                float* rp = reinterpret_cast<float*>(r + 8 * k);
+                const __m256 dv = _mm256_load_ps(dp);
+                const __m256 pass =
+                    _mm256_and_ps(_mm256_cmp_ps(z, dv, _CMP_LT_OQ), _mm256_castsi256_ps(cover));
+                _mm256_store_ps(dp, _mm256_blendv_ps(dv, z, pass));
+                _mm256_store_ps(rp, _mm256_blendv_ps(_mm256_load_ps(rp), c.rec, pass));
+                for (int i = 0; i < 3; ++i) ek[i] = _mm256_add_epi32(ek[i], step[i]);
             }
+            for (int i = 0; i < 3; ++i) e[i] = _mm256_add_epi32(e[i], b[i]);
         }
     }
 
     struct N3 {
         __m256 x, y, z;
     };
-    // Lanes `mask` of a block one at a time (a normal that cancels to zero): rare.
-    static __attribute__((noinline)) N3 patch(N3 o, const NormalPlane& p, int x, int y, int mask) {
+    // Lanes `mask` of a block one at a time, each from its own record (a normal that cancels to
+    // zero): rare.
+    static __attribute__((noinline)) N3 patch(N3 o, const BandJob& j, const uint32_t* prim, int x,
+                                              int y, int mask) {
         alignas(32) float a[3][8];
         _mm256_store_ps(a[0], o.x);
         _mm256_store_ps(a[1], o.y);
         _mm256_store_ps(a[2], o.z);
         for (int l = 0; l < 8; ++l)
-            if (mask >> l & 1) resolve_normal(p, x + l, y, a[0][l], a[1][l], a[2][l]);
+            if (mask >> l & 1)
+                resolve_normal(plane_of(j, prim[x + l]), x + l, y, a[0][l], a[1][l], a[2][l]);
         return {_mm256_load_ps(a[0]), _mm256_load_ps(a[1]), _mm256_load_ps(a[2])};
     }
 
-    // Records -> normals and input triangles over pixels [xs, xe) of row y, eight at a time: each
-    // distinct record of a block is evaluated on all lanes and blended in where it is.
+    // Records -> normals and input triangles over pixels [xs, xe) of row y, eight at a time. A
+    // block's runs of equal records are found at once (a record differs from its left
+    // neighbour); each run's plane is evaluated on all lanes and blended in where the run is, and
+    // the block is normalized once (the same operations per lane as resolve_normal).
     static void resolve_row(const BandJob& j, int y, int xs, int xe) {
         const size_t o = size_t(y) * j.stride;
         float *nx = j.nx + o, *ny = j.ny + o, *nz = j.nz + o;
         uint32_t* prim = j.prim + o;
         const float fy = float(y) + 0.5f;
-        const __m256i none = _mm256_set1_epi32(-1);
+        const __m256i none = _mm256_set1_epi32(-1),
+                      left = _mm256_setr_epi32(7, 0, 1, 2, 3, 4, 5, 6);
+        const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
         const __m256 tiny = _mm256_set1_ps(1e-30f), inf = _mm256_set1_ps(__builtin_inff()),
                      one = _mm256_set1_ps(1.0f);
         // Pixel centres float(x) + 0.5, exact.
@@ -181,43 +187,56 @@ struct Avx2 {
                                   _mm256_setr_ps(0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 5.5f, 6.5f, 7.5f));
         for (int x = xs; x < xe; x += 8, xc = _mm256_add_ps(xc, _mm256_set1_ps(8.0f))) {
             const __m256i r = _mm256_load_si256(reinterpret_cast<const __m256i*>(prim + x));
-            int live = ~_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(r, none))) & 0xff;
+            const int fg =
+                ~_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(r, none))) & 0xff;
             N3 out = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
-            __m256 op = _mm256_castsi256_ps(r);
-            while (live) {
-                const uint32_t rec = prim[x + __builtin_ctz(unsigned(live))];
-                const __m256 m =
-                    _mm256_castsi256_ps(_mm256_cmpeq_epi32(r, _mm256_set1_epi32(int(rec))));
-                const int mb = _mm256_movemask_ps(m);
-                const NormalPlane& p = plane_of(j, rec);
-                const __m256 dx = _mm256_sub_ps(xc, _mm256_set1_ps(p.x0));
-                const __m256 dy = _mm256_set1_ps(fy - p.y0);
-                __m256 n[3];
-                for (int c = 0; c < 3; ++c)
-                    n[c] =
-                        _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(p.q0[c]),
-                                                    _mm256_mul_ps(_mm256_set1_ps(p.dqdx[c]), dx)),
-                                      _mm256_mul_ps(_mm256_set1_ps(p.dqdy[c]), dy));
+            if (fg) {
+                // Run starts: lane 0 and every lane whose record differs from its left neighbour.
+                const __m256i shifted = _mm256_permutevar8x32_epi32(r, left);
+                const unsigned starts = (~unsigned(_mm256_movemask_ps(
+                                             _mm256_castsi256_ps(_mm256_cmpeq_epi32(r, shifted)))) &
+                                         0xffu) |
+                                        1u;
+                __m256 n[3] = {out.x, out.y, out.z};
+                __m256 op = _mm256_castsi256_ps(r);
+                for (unsigned todo = starts & unsigned(fg); todo; todo &= todo - 1) {
+                    const unsigned l = unsigned(__builtin_ctz(todo));
+                    const unsigned after = starts & ~((2u << l) - 1u); // later starts
+                    const unsigned bits = (after ? after & -after : 0x100u) - (1u << l);
+                    const __m256 m = _mm256_castsi256_ps(_mm256_cmpeq_epi32(
+                        _mm256_and_si256(_mm256_set1_epi32(int(bits)), bit), bit));
+                    const NormalPlane& p = plane_of(j, prim[x + int(l)]);
+                    const __m256 dx = _mm256_sub_ps(xc, _mm256_set1_ps(p.x0));
+                    const __m256 dy = _mm256_set1_ps(fy - p.y0);
+                    for (int c = 0; c < 3; ++c)
+                        n[c] = _mm256_blendv_ps(
+                            n[c],
+                            _mm256_add_ps(
+                                _mm256_add_ps(_mm256_set1_ps(p.q0[c]),
+                                              _mm256_mul_ps(_mm256_set1_ps(p.dqdx[c]), dx)),
+                                _mm256_mul_ps(_mm256_set1_ps(p.dqdy[c]), dy)),
+                            m);
+                    op = _mm256_blendv_ps(op, _mm256_castsi256_ps(_mm256_set1_epi32(int(p.prim))),
+                                          m);
+                }
                 const __m256 len2 = _mm256_add_ps(
                     _mm256_add_ps(_mm256_mul_ps(n[0], n[0]), _mm256_mul_ps(n[1], n[1])),
                     _mm256_mul_ps(n[2], n[2]));
-                const __m256 ok = _mm256_and_ps(_mm256_cmp_ps(len2, tiny, _CMP_GT_OQ),
-                                                _mm256_cmp_ps(len2, inf, _CMP_LT_OQ));
-                if ((_mm256_movemask_ps(ok) & mb) == mb) {
-                    const __m256 inv = _mm256_div_ps(one, _mm256_sqrt_ps(len2));
-                    out.x = _mm256_blendv_ps(out.x, _mm256_mul_ps(n[0], inv), m);
-                    out.y = _mm256_blendv_ps(out.y, _mm256_mul_ps(n[1], inv), m);
-                    out.z = _mm256_blendv_ps(out.z, _mm256_mul_ps(n[2], inv), m);
-                } else {
-                    out = patch(out, p, x, y, mb);
-                }
-                op = _mm256_blendv_ps(op, _mm256_castsi256_ps(_mm256_set1_epi32(int(p.prim))), m);
-                live &= ~mb;
+                const __m256 okv = _mm256_and_ps(_mm256_cmp_ps(len2, tiny, _CMP_GT_OQ),
+                                                 _mm256_cmp_ps(len2, inf, _CMP_LT_OQ));
+                const int ok = _mm256_movemask_ps(okv) & fg;
+                const __m256 okm = _mm256_and_ps(
+                    okv, _mm256_castsi256_ps(_mm256_xor_si256(_mm256_cmpeq_epi32(r, none), none)));
+                const __m256 inv = _mm256_div_ps(one, _mm256_sqrt_ps(len2));
+                out.x = _mm256_and_ps(okm, _mm256_mul_ps(n[0], inv));
+                out.y = _mm256_and_ps(okm, _mm256_mul_ps(n[1], inv));
+                out.z = _mm256_and_ps(okm, _mm256_mul_ps(n[2], inv));
+                if (ok != fg) out = patch(out, j, prim, x, y, fg & ~ok);
+                _mm256_store_ps(reinterpret_cast<float*>(prim + x), op);
             }
             _mm256_store_ps(nx + x, out.x);
             _mm256_store_ps(ny + x, out.y);
             _mm256_store_ps(nz + x, out.z);
-            _mm256_store_ps(reinterpret_cast<float*>(prim + x), op);
         }
     }
 };

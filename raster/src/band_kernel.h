@@ -139,11 +139,12 @@ inline void raster_pair(const ScanTri& t, int tx0, int ty0, int tx1, int ty1, Ro
 }
 
 // The small-triangle path: for a triangle with t.small whose columns inside the tile fit one
-// aligned window of Isa::kWindow (at most 32) pixels, the three edge functions are evaluated
+// aligned window of Isa::kWindow (at most 64) pixels, the three edge functions are evaluated
 // directly on every pixel of the window, row after row, in int32 lanes: with vertex extents of at
-// most kSmallExtent = 64 pixels (2^14 in fixed point) and pixels at most 95 pixels from any vertex,
-// |e| < 2^14 * 2^14 + 2^14 * 2^14.6 < 2^30. The covered pixels are exactly those of raster_pair
-// (the same predicate e >= 0 on the same edge values), with no division and no branch per row.
+// most kSmallExtent = 64 pixels (2^14 in fixed point) and pixels at most 127 pixels from any
+// vertex, |e| < 2^14 * 2^14 + 2^14 * 2^15 < 2^30. The covered pixels are exactly those of
+// raster_pair (the same predicate e >= 0 on the same edge values), with no division and no branch
+// per row.
 struct SmallEdges {
     int32_t e[3]; // edge i (bias included) at the window's first pixel of the first row
     int32_t a[3]; // per pixel to the right

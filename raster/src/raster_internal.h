@@ -13,7 +13,7 @@ constexpr int kSubpixelBits = 8;
 constexpr int64_t kSubpixel = int64_t(1) << kSubpixelBits;
 constexpr uint32_t kNoRecord = 0xffffffffu;
 // Triangles whose snapped vertices span at most this many pixels in x and in y may take the small-
-// triangle path: their edge functions over a 32-pixel window stay below 2^30, exact in int32.
+// triangle path: their edge functions over a 64-pixel window stay below 2^30, exact in int32.
 constexpr int kSmallExtent = 64;
 
 // What scan conversion needs of a triangle (88 bytes): snapped counter-clockwise vertices, the fill

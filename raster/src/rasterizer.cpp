@@ -690,69 +690,84 @@ struct Sse41 {
         }
     }
 
-    static constexpr int kBlock = 4, kWindow = 8;
+    static constexpr int kBlock = 4, kWindow = 16;
 
-    // The small-triangle path (see SmallEdges): a window of two blocks of four pixels starting at
-    // wx, rows y0..y1, columns x0..x1.
+    // The small-triangle path (see SmallEdges): up to four blocks of four pixels starting at wx,
+    // rows y0..y1, columns x0..x1.
     static void small_pair(const ScanTri& t, const Tri& c, const SmallEdges& se, int wx, int x0,
                            int x1, int y0, int y1, float* depth, uint32_t* records, size_t stride) {
+        const int nb = (x1 - wx) / 4 + 1;
         const __m128i iota = _mm_setr_epi32(0, 1, 2, 3);
-        __m128i e0[3], e1[3], b[3];
+        __m128i e[3], b[3], step[3];
         for (int i = 0; i < 3; ++i) {
-            e0[i] = _mm_add_epi32(_mm_set1_epi32(se.e[i]),
-                                  _mm_mullo_epi32(iota, _mm_set1_epi32(se.a[i])));
-            e1[i] = _mm_add_epi32(e0[i], _mm_set1_epi32(4 * se.a[i]));
+            e[i] = _mm_add_epi32(_mm_set1_epi32(se.e[i]),
+                                 _mm_mullo_epi32(iota, _mm_set1_epi32(se.a[i])));
+            step[i] = _mm_set1_epi32(4 * se.a[i]);
             b[i] = _mm_set1_epi32(se.b[i]);
         }
-        const __m128i col = _mm_add_epi32(_mm_set1_epi32(wx), iota);
+        // Per block: the columns inside [x0, x1], and the x part of the depth plane,
+        // dzdx ((x + 0.5) - x0), which is the same on every row.
+        __m128i in[4];
+        __m128d dz[4][2];
         const __m128i lo = _mm_set1_epi32(x0 - 1), hi = _mm_set1_epi32(x1 + 1);
-        const __m128i in0 = _mm_and_si128(_mm_cmpgt_epi32(col, lo), _mm_cmplt_epi32(col, hi));
-        const __m128i col1 = _mm_add_epi32(col, _mm_set1_epi32(4));
-        const __m128i in1 = _mm_and_si128(_mm_cmpgt_epi32(col1, lo), _mm_cmplt_epi32(col1, hi));
-        // The x part of the depth plane, dzdx ((x + 0.5) - x0), is the same on every row.
         const __m128d xl = _mm_add_pd(_mm_set1_pd(double(wx)), _mm_setr_pd(0.5, 1.5));
-        __m128d dz[4];
-        for (int h = 0; h < 4; ++h)
-            dz[h] = _mm_mul_pd(c.dzdx, _mm_sub_pd(_mm_add_pd(xl, _mm_set1_pd(2.0 * h)), c.x0));
+        for (int k = 0; k < nb; ++k) {
+            const __m128i col = _mm_add_epi32(_mm_set1_epi32(wx + 4 * k), iota);
+            in[k] = _mm_and_si128(_mm_cmpgt_epi32(col, lo), _mm_cmplt_epi32(col, hi));
+            for (int h = 0; h < 2; ++h)
+                dz[k][h] = _mm_mul_pd(
+                    c.dzdx, _mm_sub_pd(_mm_add_pd(xl, _mm_set1_pd(4.0 * k + 2.0 * h)), c.x0));
+        }
         const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-        const bool two = !_mm_testz_si128(in1, in1);
+        const __m128i neg = _mm_set1_epi32(-1);
         float* d = depth + size_t(y0) * stride + wx;
         uint32_t* r = records + size_t(y0) * stride + wx;
-        auto block = [&](__m128d zr, __m128d zlo, __m128d zhi, const __m128i* e, __m128i in,
-                         float* dp, uint32_t* rp) {
-            const __m128i neg = _mm_set1_epi32(-1);
-            const __m128i cover = _mm_and_si128(
-                _mm_and_si128(in, _mm_cmpgt_epi32(e[0], neg)),
-                _mm_and_si128(_mm_cmpgt_epi32(e[1], neg), _mm_cmpgt_epi32(e[2], neg)));
-            __m128 z =
-                _mm_movelh_ps(_mm_cvtpd_ps(_mm_add_pd(zr, zlo)), _mm_cvtpd_ps(_mm_add_pd(zr, zhi)));
-            z = _mm_min_ps(_mm_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
-            const __m128 dv = _mm_load_ps(dp);
-            const __m128 pass = _mm_and_ps(_mm_cmplt_ps(z, dv), _mm_castsi128_ps(cover));
-            _mm_store_ps(dp, _mm_blendv_ps(dv, z, pass));
-            __m128i* rq = reinterpret_cast<__m128i*>(rp);
-            _mm_store_si128(rq, _mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(_mm_load_si128(rq)),
-                                                               _mm_castsi128_ps(c.rec), pass)));
-        };
         for (int y = y0; y <= y1; ++y, d += stride, r += stride) {
             const __m128d zr = _mm_set1_pd(row_depth(t, y));
-            block(zr, dz[0], dz[1], e0, in0, d, r);
-            if (two) block(zr, dz[2], dz[3], e1, in1, d + 4, r + 4);
-            for (int i = 0; i < 3; ++i) {
-                e0[i] = _mm_add_epi32(e0[i], b[i]);
-                e1[i] = _mm_add_epi32(e1[i], b[i]);
+            __m128i ek[3] = {e[0], e[1], e[2]};
+            for (int k = 0; k < nb; ++k) {
+                const __m128i cover = _mm_and_si128(
+                    _mm_and_si128(in[k], _mm_cmpgt_epi32(ek[0], neg)),
+                    _mm_and_si128(_mm_cmpgt_epi32(ek[1], neg), _mm_cmpgt_epi32(ek[2], neg)));
+                __m128 z = _mm_movelh_ps(_mm_cvtpd_ps(_mm_add_pd(zr, dz[k][0])),
+                                         _mm_cvtpd_ps(_mm_add_pd(zr, dz[k][1])));
+                z = _mm_min_ps(_mm_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
+                float* dp = d + 4 * k;
+                __m128i* rq = reinterpret_cast<__m128i*>(r + 4 * k);
+                const __m128 dv = _mm_load_ps(dp);
+                const __m128 pass = _mm_and_ps(_mm_cmplt_ps(z, dv), _mm_castsi128_ps(cover));
+                _mm_store_ps(dp, _mm_blendv_ps(dv, z, pass));
+                _mm_store_si128(rq,
+                                _mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(_mm_load_si128(rq)),
+                                                               _mm_castsi128_ps(c.rec), pass)));
+                for (int i = 0; i < 3; ++i) ek[i] = _mm_add_epi32(ek[i], step[i]);
             }
+            for (int i = 0; i < 3; ++i) e[i] = _mm_add_epi32(e[i], b[i]);
         }
     }
 
-    // Records -> normals and input triangles over pixels [xs, xe) of row y (aligned), four at a
-    // time: each distinct record of a block is evaluated on all lanes and blended in where it is.
+    // Lanes `mask` of a block one at a time, each from its own record (a normal that cancels to
+    // zero): rare.
+    static __attribute__((noinline)) void patch(__m128* out, const BandJob& j, const uint32_t* prim,
+                                                int x, int y, int mask) {
+        alignas(16) float a[3][4];
+        for (int c = 0; c < 3; ++c) _mm_store_ps(a[c], out[c]);
+        for (int l = 0; l < 4; ++l)
+            if (mask >> l & 1)
+                resolve_normal(plane_of(j, prim[x + l]), x + l, y, a[0][l], a[1][l], a[2][l]);
+        for (int c = 0; c < 3; ++c) out[c] = _mm_load_ps(a[c]);
+    }
+
+    // Records -> normals and input triangles over pixels [xs, xe) of row y, four at a time. A
+    // block's runs of equal records are found at once (a record differs from its left
+    // neighbour); each run's plane is evaluated on all lanes and blended in where the run is, and
+    // the block is normalized once (the same operations per lane as resolve_normal).
     static void resolve_row(const BandJob& j, int y, int xs, int xe) {
         const size_t o = size_t(y) * j.stride;
         float *nx = j.nx + o, *ny = j.ny + o, *nz = j.nz + o;
         uint32_t* prim = j.prim + o;
         const float fy = float(y) + 0.5f;
-        const __m128i none = _mm_set1_epi32(-1);
+        const __m128i none = _mm_set1_epi32(-1), bit = _mm_setr_epi32(1, 2, 4, 8);
         const __m128 tiny = _mm_set1_ps(1e-30f), inf = _mm_set1_ps(INFINITY),
                      one = _mm_set1_ps(1.0f);
         __m128 xc =
@@ -760,49 +775,50 @@ struct Sse41 {
                        _mm_set1_ps(0.5f));
         for (int x = xs; x < xe; x += 4, xc = _mm_add_ps(xc, _mm_set1_ps(4.0f))) {
             const __m128i r = _mm_load_si128(reinterpret_cast<const __m128i*>(prim + x));
-            int live = ~_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(r, none))) & 0xf;
-            __m128 o0 = _mm_setzero_ps(), o1 = o0, o2 = o0;
-            __m128i op = r;
-            while (live) {
-                const uint32_t rec = prim[x + __builtin_ctz(unsigned(live))];
-                const __m128 m = _mm_castsi128_ps(_mm_cmpeq_epi32(r, _mm_set1_epi32(int(rec))));
-                const int mb = _mm_movemask_ps(m);
-                const NormalPlane& p = plane_of(j, rec);
-                const __m128 dx = _mm_sub_ps(xc, _mm_set1_ps(p.x0));
-                const __m128 dy = _mm_set1_ps(fy - p.y0);
-                __m128 n[3];
-                for (int c = 0; c < 3; ++c)
-                    n[c] = _mm_add_ps(
-                        _mm_add_ps(_mm_set1_ps(p.q0[c]), _mm_mul_ps(_mm_set1_ps(p.dqdx[c]), dx)),
-                        _mm_mul_ps(_mm_set1_ps(p.dqdy[c]), dy));
+            const __m128i bg = _mm_cmpeq_epi32(r, none);
+            const int fg = ~_mm_movemask_ps(_mm_castsi128_ps(bg)) & 0xf;
+            __m128 out[3] = {_mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps()};
+            if (fg) {
+                // Run starts: lane 0 and every lane whose record differs from its left neighbour.
+                const __m128i shifted = _mm_shuffle_epi32(r, _MM_SHUFFLE(2, 1, 0, 3));
+                const unsigned starts =
+                    (~unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(r, shifted)))) &
+                     0xfu) |
+                    1u;
+                __m128 n[3] = {out[0], out[1], out[2]};
+                __m128 op = _mm_castsi128_ps(r);
+                for (unsigned todo = starts & unsigned(fg); todo; todo &= todo - 1) {
+                    const unsigned l = unsigned(__builtin_ctz(todo));
+                    const unsigned after = starts & ~((2u << l) - 1u); // later starts
+                    const unsigned bits = (after ? after & -after : 0x10u) - (1u << l);
+                    const __m128 m = _mm_castsi128_ps(
+                        _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(int(bits)), bit), bit));
+                    const NormalPlane& p = plane_of(j, prim[x + int(l)]);
+                    const __m128 dx = _mm_sub_ps(xc, _mm_set1_ps(p.x0));
+                    const __m128 dy = _mm_set1_ps(fy - p.y0);
+                    for (int c = 0; c < 3; ++c)
+                        n[c] = _mm_blendv_ps(
+                            n[c],
+                            _mm_add_ps(_mm_add_ps(_mm_set1_ps(p.q0[c]),
+                                                  _mm_mul_ps(_mm_set1_ps(p.dqdx[c]), dx)),
+                                       _mm_mul_ps(_mm_set1_ps(p.dqdy[c]), dy)),
+                            m);
+                    op = _mm_blendv_ps(op, _mm_castsi128_ps(_mm_set1_epi32(int(p.prim))), m);
+                }
                 const __m128 len2 =
                     _mm_add_ps(_mm_add_ps(_mm_mul_ps(n[0], n[0]), _mm_mul_ps(n[1], n[1])),
                                _mm_mul_ps(n[2], n[2]));
-                const __m128 ok = _mm_and_ps(_mm_cmpgt_ps(len2, tiny), _mm_cmplt_ps(len2, inf));
-                if ((_mm_movemask_ps(ok) & mb) == mb) {
-                    const __m128 inv = _mm_div_ps(one, _mm_sqrt_ps(len2));
-                    o0 = _mm_blendv_ps(o0, _mm_mul_ps(n[0], inv), m);
-                    o1 = _mm_blendv_ps(o1, _mm_mul_ps(n[1], inv), m);
-                    o2 = _mm_blendv_ps(o2, _mm_mul_ps(n[2], inv), m);
-                } else { // rare: a normal that cancels to zero, one lane at a time
-                    alignas(16) float t0[4], t1[4], t2[4];
-                    _mm_store_ps(t0, o0);
-                    _mm_store_ps(t1, o1);
-                    _mm_store_ps(t2, o2);
-                    for (int l = 0; l < 4; ++l)
-                        if (mb >> l & 1) resolve_normal(p, x + l, y, t0[l], t1[l], t2[l]);
-                    o0 = _mm_load_ps(t0);
-                    o1 = _mm_load_ps(t1);
-                    o2 = _mm_load_ps(t2);
-                }
-                op = _mm_castps_si128(_mm_blendv_ps(
-                    _mm_castsi128_ps(op), _mm_castsi128_ps(_mm_set1_epi32(int(p.prim))), m));
-                live &= ~mb;
+                const __m128 okv = _mm_and_ps(_mm_cmpgt_ps(len2, tiny), _mm_cmplt_ps(len2, inf));
+                const int ok = _mm_movemask_ps(okv) & fg;
+                const __m128 okm = _mm_andnot_ps(_mm_castsi128_ps(bg), okv);
+                const __m128 inv = _mm_div_ps(one, _mm_sqrt_ps(len2));
+                for (int c = 0; c < 3; ++c) out[c] = _mm_and_ps(okm, _mm_mul_ps(n[c], inv));
+                if (ok != fg) patch(out, j, prim, x, y, fg & ~ok);
+                _mm_store_si128(reinterpret_cast<__m128i*>(prim + x), _mm_castps_si128(op));
             }
-            _mm_store_ps(nx + x, o0);
-            _mm_store_ps(ny + x, o1);
-            _mm_store_ps(nz + x, o2);
-            _mm_store_si128(reinterpret_cast<__m128i*>(prim + x), op);
+            _mm_store_ps(nx + x, out[0]);
+            _mm_store_ps(ny + x, out[1]);
+            _mm_store_ps(nz + x, out[2]);
         }
     }
 };

@@ -38,9 +38,6 @@ cmake --build "$build" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-# Bugs already reported (tests/fuzz/harness.h, skip_known_bugs) are skipped so that a run finds
-# new ones; SSAO_FUZZ_STRICT=1 hunts the known ones too.
-[ -n "${SSAO_FUZZ_STRICT:-}" ] || export SSAO_FUZZ_SKIP_KNOWN=1
 status=0
 for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"

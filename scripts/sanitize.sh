@@ -19,7 +19,8 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:check_initia
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
 # ctest has no Catch2 tags: the [heavy] test names become an exclusion pattern.
-heavy=$("$build/tests/ssao_tests" --list-test-names-only "[heavy]" | sed -e '/^$/d' \
+# (Catch2 2.x exits with the number of tests listed, hence the `|| true`.)
+heavy=$({ "$build/tests/ssao_tests" --list-test-names-only "[heavy]" || true; } | sed -e '/^$/d' \
   -e 's/[][\\.^$*+?(){}|]/\\&/g' -e 's/^/^/' -e 's/$/$/' | paste -sd'|' -)
 echo "sanitizer run skips [heavy]: ${heavy:-(none)}"
 ctest --test-dir "$build/tests" --output-on-failure -j"$jobs" ${heavy:+-E "$heavy"}

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -159,18 +158,6 @@ inline bool same_bits(const FloatPlane& a, const FloatPlane& b) {
     return hash_plane(a) == hash_plane(b);
 }
 
-// Bugs already reported, which a long fuzzing run would otherwise hit again and again. The
-// fuzz target skips them when SSAO_FUZZ_SKIP_KNOWN is set (scripts/fuzz.sh sets it); the test
-// suite replays everything strictly (tests/fuzz/regressions holds one input per known bug).
-//  - make_projection accepts GL-form matrices that are not a frustum with 0 < near < far
-//    (P22 >= -1 or P32 >= 0, e.g. the far plane behind the eye); their depth buffer reconstructs
-//    to negative eye distances and the depth-aware blur divides 0 by 0 (regression
-//    make_projection_accepts_far_behind_eye_depth_blur_nan).
-inline bool skip_known_bugs() {
-    static const bool skip = std::getenv("SSAO_FUZZ_SKIP_KNOWN") != nullptr;
-    return skip;
-}
-
 inline std::string raster_one_input(const uint8_t* data, size_t size) {
     Reader in(data, size);
     const uint8_t flags = in.u8();
@@ -285,7 +272,6 @@ inline std::string raster_one_input(const uint8_t* data, size_t size) {
     } catch (const Error&) {
         return ""; // not a perspective: SSAO refuses it, nothing more to test
     }
-    if (skip_known_bugs() && !(proj[2][2] < -1.0f && proj[3][2] < 0.0f)) return "";
     try {
         validate(p);
     } catch (const Error&) {

@@ -72,7 +72,7 @@ inline std::string fmt(double v) {
 // A markdown table from rows of cells.
 inline std::string table(const std::vector<std::string>& head,
                          const std::vector<std::vector<std::string>>& rows) {
-    std::string s = "|";
+    std::string s = "\n|"; // a blank line first: a table must not continue a paragraph
     for (const std::string& h : head) s += " " + h + " |";
     s += "\n|";
     for (size_t i = 0; i < head.size(); ++i) s += "---|";

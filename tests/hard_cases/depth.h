@@ -131,6 +131,7 @@ inline Case depth_precision_ao() {
              "itself: speckled darkening that grows with distance and far/near";
     const int W = 96, H = 64;
     std::vector<std::vector<std::string>> rows;
+    size_t dark_small_ratios = 0;
     for (const double r : kRatios) {
         const double far = kNear * r;
         for (const double frac : {0.1, 0.5}) {
@@ -161,8 +162,7 @@ inline Case depth_precision_ao() {
             const double mean = px ? sum / px : 1.0;
             rows.push_back({fmt(r), fmt(frac) + " f", fmt(double(px)), fmt(100.0 * dark / std::max<size_t>(px, 1)) + " %",
                             fmt(1 - mean)});
-            if (r <= 1e4)
-                c.check("f/n " + fmt(r) + ", plane at " + fmt(frac) + " f: pixels with AO < 1", double(dark), "==", 0);
+            if (r <= 1e4) dark_small_ratios += dark;
             // Measured (deterministic input; AO bits are the same on every path): 1.8e-4 at
             // 1e5, 0.013 at 1e6, 0.10 at 1e7 (plane at f/2).
             if (r >= 1e5 && frac == 0.5)
@@ -170,6 +170,7 @@ inline Case depth_precision_ao() {
                         1 - mean, "<=", r == 1e5 ? 1e-3 : r == 1e6 ? 0.03 : 0.2);
         }
     }
+    c.check("f/n <= 1e4 (planes at 0.1 f and 0.5 f): pixels with AO < 1", double(dark_small_ratios), "==", 0);
     c.details = "96 x 64 pixels, 16 samples, radius 0.05 D (so the kernel covers the same part "
                 "of the screen at every distance D), bias 0.02 R, no blur. A plane is exactly "
                 "unoccluded in exact arithmetic; any darkening is depth-buffer error.\n" +
@@ -299,7 +300,7 @@ inline Case reversed_z() {
              "depths to values near 1 (fixed 2^-24 spacing), reversed-Z maps them near 0 (spacing "
              "proportional to the value)";
     std::vector<std::vector<std::string>> rows;
-    double win_min = INFINITY, gl_1e7 = 0, rz_1e7 = 0, rz_worst = 0;
+    double win_min = INFINITY, gl_1e7 = 0, rz_1e7 = 0, rz_worst = 0, rz_lost = 0;
     for (const double r : kRatios) {
         const ConventionError gl = convention_error(r, false), rz = convention_error(r, true);
         rows.push_back({fmt(r), fmt(gl.max_storage), fmt(rz.max_storage), fmt(gl.max_float),
@@ -309,10 +310,12 @@ inline Case reversed_z() {
         if (r >= 1e3) win_min = std::min(win_min, gl.max_float / rz.max_float);
         rz_worst = std::max(rz_worst, rz.max_float);
         if (r == 1e7) gl_1e7 = gl.max_float, rz_1e7 = rz.max_float;
-        c.check("f/n " + fmt(r) + ": reversed-Z max relative error (float reconstruction)",
-                rz.max_float, "<=", 4 * 0x1p-24);
-        c.check("f/n " + fmt(r) + ": reversed-Z depth range lost to the clear value", rz.vanished, "==", 0);
+        rz_lost += rz.vanished;
     }
+    c.check("reversed-Z: max relative error over all ratios (float reconstruction)", rz_worst, "<=",
+            4 * 0x1p-24);
+    c.check("reversed-Z: samples lost to the clear value, all ratios", rz_lost, "==", 0);
+    c.check("GL: max relative error at f/n 1e7 (float reconstruction)", gl_1e7, ">=", 0.1);
     c.check("smallest gain of reversed-Z over GL for f/n >= 1e3 (max error ratio)", win_min, ">=", 10);
     char conclusion[1024];
     std::snprintf(conclusion, sizeof conclusion,

@@ -102,6 +102,8 @@ inline Case halo() {
     const float R = 0.3f;
     std::vector<std::vector<std::string>> rows;
     const Camera cam = camera({0, 0, 3}, {0, 0, 0}, 50, 0.1f, 100, W, H);
+    double raw_excess = -1e9, depth_excess = -1e9, beyond_r = 0;
+    size_t fg_dark_total = 0;
     for (const double gap_r : {0.25, 0.5, 0.9, 1.1, 2.0, 10.0}) {
         const double gap = gap_r * R;
         // Foreground: the left half-plane x < 0 at z = 0. Background: a wall at z = -gap.
@@ -134,16 +136,19 @@ inline Case halo() {
                 }
             row.push_back(fmt(width));
             if (b == BlurMode::none) {
-                c.check("gap " + fmt(gap_r) + " R, raw AO: halo width (px) - expected reach (px)",
-                        width - reach_px, "<=", 1.0);
-                c.check("gap " + fmt(gap_r) + " R, raw AO: darkened foreground pixels", double(fg_dark), "==", 0);
+                raw_excess = std::max(raw_excess, width - reach_px);
+                fg_dark_total += fg_dark;
             }
-            if (b == BlurMode::depth)
-                c.check("gap " + fmt(gap_r) + " R, depth blur: halo width - expected reach (px)",
-                        width - reach_px, "<=", 3.0); // + the blur's 2 taps
+            if (b == BlurMode::depth) depth_excess = std::max(depth_excess, width - reach_px);
+            if (b != BlurMode::box && gap >= R) beyond_r += width;
         }
         rows.push_back(row);
     }
+    c.check("raw AO: halo width - expected reach, worst gap (px)", raw_excess, "<=", 1.0);
+    c.check("raw AO: darkened foreground pixels, all gaps", double(fg_dark_total), "==", 0);
+    c.check("gaps >= R: halo width, raw and depth blur (px)", double(beyond_r), "==", 0);
+    c.check("depth blur: halo width - expected reach, worst gap (px; the blur adds 2 taps)",
+            depth_excess, "<=", 3.0);
     c.details = "A foreground half-plane 3 units from the eye in front of a wall `gap` behind "
                 "it; radius R = 0.3, 32 samples, 160 x 100 pixels. The halo is the farthest "
                 "background column (counted from the foreground edge) with AO < 1. Expected "

@@ -284,7 +284,9 @@ inline bool touches_tile(const ScanTri& t, int tx0, int ty0, int tx1, int ty1) {
 
 // One chunk of input triangles after set-up: its tiles' entries (see ChunkBins) and the pieces of
 // its clipped triangles, which do not fit the one-slot-per-input-triangle arrays.
-struct ChunkOut {
+// Cache-line aligned: chunks are set up by different threads, and neighbours sharing a line (a
+// vector's size, a counter) would bounce it between cores on every triangle.
+struct alignas(64) ChunkOut {
     std::vector<uint32_t> start, entries;
     std::vector<uint64_t> pairs; // (tile << 32) | entry, in submission order
     std::vector<ScanTri> overflow;
@@ -374,9 +376,9 @@ void setup_chunk(const Setup& s, const Mesh& mesh, const VertexData& vd, size_t 
     out.start.assign(size_t(s.ntiles) + 2, 0); // counts at [tile + 2], then offsets at [tile + 1]
     out.overflow.clear();
     out.overflow_normals.clear();
-    out.counts = TriangleCounts();
-    out.emitted = 0;
     out.bad_index = SIZE_MAX;
+    TriangleCounts counts; // kept here during the loop, stored at the end
+    size_t emitted = 0;
     std::vector<uint64_t>& pairs = out.pairs;
     pairs.clear();
     pairs.reserve((end - begin) + (end - begin) / 2);
@@ -400,12 +402,12 @@ void setup_chunk(const Setup& s, const Mesh& mesh, const VertexData& vd, size_t 
         const uint32_t* idx = &mesh.indices[3 * tri];
         if (idx[0] >= nv || idx[1] >= nv || idx[2] >= nv) {
             out.bad_index = 3 * tri + (idx[0] >= nv ? 0 : idx[1] >= nv ? 1 : 2);
-            return;
+            break;
         }
         const VertexOut* v[3] = {&vd.out[idx[0]], &vd.out[idx[1]], &vd.out[idx[2]]};
         const uint32_t any = v[0]->code | v[1]->code | v[2]->code;
         if (any & kNotFinite) {
-            ++out.counts.dropped;
+            ++counts.dropped;
             continue;
         }
         glm::vec3 face_normal(0.0f);
@@ -416,18 +418,18 @@ void setup_chunk(const Setup& s, const Mesh& mesh, const VertexData& vd, size_t 
             const glm::vec3 c = glm::cross(e1, e2);
             const float len2 = glm::dot(c, c);
             if (!(len2 > 0.0f) || !std::isfinite(len2)) {
-                ++out.counts.dropped;
+                ++counts.dropped;
                 continue;
             }
             face_normal = c * (1.0f / std::sqrt(len2));
         }
         // Trivial reject: all three outside one frustum plane.
         if (v[0]->code & v[1]->code & v[2]->code & kOutsideMask) {
-            ++out.counts.culled;
+            ++counts.culled;
             continue;
         }
         if (any & kNeedsClip) {
-            ++out.counts.clipped;
+            ++counts.clipped;
             ClipVertex a[9], b[9]; // up to 3 + 5 vertices after five planes
             for (int i = 0; i < 3; ++i) {
                 a[i].clip = vd.clip[idx[i]];
@@ -447,7 +449,7 @@ void setup_chunk(const Setup& s, const Mesh& mesh, const VertexData& vd, size_t 
                 bool ok = true;
                 for (int k = 0; k < 3 && ok; ++k) ok = project(s, fan[k]->clip, p[k]);
                 if (!ok) {
-                    ++out.counts.dropped;
+                    ++counts.dropped;
                     continue;
                 }
                 const Projected* pv[3] = {&p[0], &p[1], &p[2]};
@@ -456,7 +458,7 @@ void setup_chunk(const Setup& s, const Mesh& mesh, const VertexData& vd, size_t 
                                            flat ? &face_normal : &fan[2]->normal};
                 ScanTri t;
                 NormalPlane np;
-                if (assemble(s, pv, nrm, uint32_t(tri), t, np, out.counts)) {
+                if (assemble(s, pv, nrm, uint32_t(tri), t, np, counts)) {
                     bin(t, ntri + uint32_t(out.overflow.size()));
                     out.overflow.push_back(t);
                     out.overflow_normals.push_back(np);
@@ -465,18 +467,20 @@ void setup_chunk(const Setup& s, const Mesh& mesh, const VertexData& vd, size_t 
             continue;
         }
         if (any & kBadW) {
-            ++out.counts.dropped;
+            ++counts.dropped;
             continue;
         }
         const Projected* pv[3] = {&v[0]->p, &v[1]->p, &v[2]->p};
         const glm::vec3* nrm[3] = {flat ? &face_normal : &vd.eye_nrm[idx[0]],
                                    flat ? &face_normal : &vd.eye_nrm[idx[1]],
                                    flat ? &face_normal : &vd.eye_nrm[idx[2]]};
-        if (assemble(s, pv, nrm, uint32_t(tri), f.tris[tri], f.normals[tri], out.counts)) {
+        if (assemble(s, pv, nrm, uint32_t(tri), f.tris[tri], f.normals[tri], counts)) {
             bin(f.tris[tri], uint32_t(tri));
-            ++out.emitted;
+            ++emitted;
         }
     }
+    out.counts = counts;
+    out.emitted = emitted;
     // Counting sort by tile, stable: entries of a tile stay in submission order.
     std::vector<uint32_t>& st = out.start;
     for (int t = 0; t < s.ntiles; ++t) st[t + 2] += st[t + 1];

@@ -431,3 +431,26 @@ TEST_CASE("raster: a clipped triangle whose new vertices leave the guard band is
         CHECK(count_value(cover, 0) == size_t(226 * 16));
     }
 }
+
+TEST_CASE("raster: the first bad index is reported whatever the thread count", "[raster]") {
+    // Set-up runs in chunks of triangles on several threads; an index out of range found in any of
+    // them must surface as the same error as a serial scan would give: the first one.
+    const int W = 64, H = 48;
+    const glm::mat4 I(1.0f);
+    Mesh m;
+    for (int i = 0; i < 3 * 5000; ++i)
+        m.positions.push_back(at_window(4 + (i % 50), 4 + (i / 50) % 40, W, H));
+    for (uint32_t t = 0; t < 5000; ++t)
+        m.indices.insert(m.indices.end(), {3 * t, 3 * t + 1, 3 * t + 2});
+    m.indices[3 * 4500 + 1] = 99999; // later chunk
+    m.indices[3 * 2100 + 2] = 77777; // earlier chunk: this one is reported
+    for (int threads : {1, 2, 3, 8}) {
+        INFO("threads " << threads);
+        GBuffer g;
+        CHECK_THROWS_WITH(rasterize(m, I, I, viewport(W, H, threads), g),
+                          Catch::Contains("triangle 2100 uses vertex 77777 of 15000"));
+        CHECK(g.width() == 0); // nothing was written
+        CHECK_THROWS_WITH(count_coverage(m, I, I, viewport(W, H, threads)),
+                          Catch::Contains("triangle 2100"));
+    }
+}

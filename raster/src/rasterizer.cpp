@@ -20,13 +20,16 @@
 #include "ssao/raster/rasterizer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <smmintrin.h>
@@ -507,8 +510,19 @@ void check_inputs(const Mesh& mesh, const RasterParams& params) {
                 std::to_string(mesh.indices[i]) + " of " + std::to_string(mesh.positions.size()));
 }
 
-void setup_and_bin(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
-                   const RasterParams& params, RasterStats& st, Frame& f) {
+// What the tasks of one frame share (see rasterize): the inputs and the chunking.
+struct FrameInputs {
+    const Mesh* mesh = nullptr;
+    glm::mat3 normal_matrix{1.0f};
+    glm::dmat4 view_d{1.0}, projection_d{1.0};
+    size_t nv = 0, ntri = 0;
+    int vertex_chunks = 0, triangle_chunks = 0;
+    bool flat = false;
+};
+
+// Checks the parameters (throws before anything is written) and sizes the frame's arrays.
+void prepare_frame(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
+                   const RasterParams& params, RasterStats& st, Frame& f, FrameInputs& in) {
     check_inputs(mesh, params);
     const int W = params.width, H = params.height;
     if (size_t(W) * size_t(H) > (size_t(1) << 28)) {
@@ -520,7 +534,6 @@ void setup_and_bin(const Mesh& mesh, const glm::mat4& view, const glm::mat4& pro
     }
     const size_t ntri = mesh.triangle_count();
     if (ntri >= size_t(kNoRecord)) throw Error("rasterize: more than 2^32 - 2 triangles");
-    const int threads = std::max(1, params.threads);
     st.triangles_in = ntri;
 
     Setup& s = f.s;
@@ -534,68 +547,84 @@ void setup_and_bin(const Mesh& mesh, const glm::mat4& view, const glm::mat4& pro
     s.tiles_x = (W + kTileColumns - 1) / kTileColumns;
     s.ntiles = s.tiles_x * ((H + kTileRows - 1) / kTileRows);
 
-    // Vertex stage: transform, outcodes, and the window position of every vertex that needs no
-    // clipping (each vertex is shared by about six triangles).
-    const size_t nv = mesh.positions.size();
+    in.mesh = &mesh;
+    in.nv = mesh.positions.size();
+    in.ntri = ntri;
+    in.flat = mesh.normals.empty();
+    in.normal_matrix = glm::mat3(view); // lookAt is a rotation + translation
+    in.view_d = glm::dmat4(view);
+    in.projection_d = glm::dmat4(projection);
+    in.vertex_chunks = int((in.nv + kVertexChunk - 1) / kVertexChunk);
+    in.triangle_chunks = int((ntri + kTriangleChunk - 1) / kTriangleChunk);
     VertexData& vd = f.vd;
-    vd.clip.resize(nv);
-    vd.out.resize(nv);
-    const bool flat = mesh.normals.empty();
-    vd.eye_pos.resize(flat ? nv : 0);
-    vd.eye_nrm.resize(flat ? 0 : nv);
-    const glm::mat3 normal_matrix = glm::mat3(view); // lookAt is a rotation + translation
-    const glm::dmat4 view_d(view), projection_d(projection);
-    parallel_chunks(threads, int(nv), kVertexChunk, [&](int b, int e) {
-        const double gx = s.guard_x, gy = s.guard_y;
-        for (int i = b; i < e; ++i) {
-            const glm::dvec4 eye = view_d * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0);
-            if (flat)
-                vd.eye_pos[i] = glm::vec3(eye);
-            else
-                vd.eye_nrm[i] = normal_matrix * mesh.normals[i];
-            const glm::dvec4 c = projection_d * eye;
-            vd.clip[i] = c;
-            VertexOut& o = vd.out[i];
-            if (!finite4(c)) {
-                o.code = kNotFinite;
-                continue;
-            }
-            uint32_t code = 0;
-            code |= (c.w - c.x < 0) ? 1u : 0u;
-            code |= (c.w + c.x < 0) ? 2u : 0u;
-            code |= (c.w - c.y < 0) ? 4u : 0u;
-            code |= (c.w + c.y < 0) ? 8u : 0u;
-            code |= (c.w - c.z < 0) ? 16u : 0u;
-            code |= (c.w + c.z < 0) ? 32u : 0u;
-            if (c.z + c.w < 0 || gx * c.w - c.x < 0 || gx * c.w + c.x < 0 || gy * c.w - c.y < 0 ||
-                gy * c.w + c.y < 0)
-                code |= kNeedsClip;
-            else if (!project(s, c, o.p))
-                code |= kBadW;
-            o.code = code;
-        }
-    });
-
-    // Triangle set-up and binning in fixed chunks; a triangle that needs no clipping fills the
-    // slot of its input index, so chunks need no concatenation.
+    vd.clip.resize(in.nv);
+    vd.out.resize(in.nv);
+    vd.eye_pos.resize(in.flat ? in.nv : 0);
+    vd.eye_nrm.resize(in.flat ? 0 : in.nv);
+    // A triangle that needs no clipping fills the slot of its input index, so chunks need no
+    // concatenation.
     f.ntri = uint32_t(ntri);
     f.tris = f.tri_slots.reserve(std::max<size_t>(ntri, 1));
     f.normals = f.normal_slots.reserve(std::max<size_t>(ntri, 1));
-    const int nchunks = int((ntri + kTriangleChunk - 1) / kTriangleChunk);
-    f.nchunks = nchunks;
-    if (f.chunks.size() < size_t(nchunks)) f.chunks.resize(size_t(nchunks));
-    parallel_chunks(threads, nchunks, 1, [&](int b, int e) {
-        for (int c = b; c < e; ++c) {
-            const size_t tb = size_t(c) * kTriangleChunk;
-            setup_chunk(s, mesh, vd, tb, std::min(ntri, tb + kTriangleChunk), f, f.chunks[c]);
+    f.nchunks = in.triangle_chunks;
+    if (f.chunks.size() < size_t(f.nchunks)) f.chunks.resize(size_t(f.nchunks));
+}
+
+// Vertex stage, chunk c: transform, outcodes, and the window position of every vertex that needs
+// no clipping (each vertex is shared by about six triangles).
+void vertex_chunk(const FrameInputs& in, Frame& f, int c) {
+    const Setup& s = f.s;
+    const Mesh& mesh = *in.mesh;
+    VertexData& vd = f.vd;
+    const double gx = s.guard_x, gy = s.guard_y;
+    const glm::dmat4 view_d = in.view_d, projection_d = in.projection_d;
+    const glm::mat3 normal_matrix = in.normal_matrix;
+    const size_t b = size_t(c) * kVertexChunk, e = std::min(in.nv, b + kVertexChunk);
+    for (size_t i = b; i < e; ++i) {
+        const glm::dvec4 eye = view_d * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0);
+        if (in.flat)
+            vd.eye_pos[i] = glm::vec3(eye);
+        else
+            vd.eye_nrm[i] = normal_matrix * mesh.normals[i];
+        const glm::dvec4 cv = projection_d * eye;
+        vd.clip[i] = cv;
+        VertexOut& o = vd.out[i];
+        if (!finite4(cv)) {
+            o.code = kNotFinite;
+            continue;
         }
-    });
+        uint32_t code = 0;
+        code |= (cv.w - cv.x < 0) ? 1u : 0u;
+        code |= (cv.w + cv.x < 0) ? 2u : 0u;
+        code |= (cv.w - cv.y < 0) ? 4u : 0u;
+        code |= (cv.w + cv.y < 0) ? 8u : 0u;
+        code |= (cv.w - cv.z < 0) ? 16u : 0u;
+        code |= (cv.w + cv.z < 0) ? 32u : 0u;
+        if (cv.z + cv.w < 0 || gx * cv.w - cv.x < 0 || gx * cv.w + cv.x < 0 ||
+            gy * cv.w - cv.y < 0 || gy * cv.w + cv.y < 0)
+            code |= kNeedsClip;
+        else if (!project(s, cv, o.p))
+            code |= kBadW;
+        o.code = code;
+    }
+}
+
+// Triangle set-up and binning, chunk c (needs every vertex chunk).
+void triangle_chunk(const FrameInputs& in, Frame& f, int c) {
+    const size_t tb = size_t(c) * kTriangleChunk;
+    setup_chunk(f.s, *in.mesh, f.vd, tb, std::min(in.ntri, tb + kTriangleChunk), f, f.chunks[c]);
+}
+
+// After every triangle chunk: errors found by the chunks (throws), the pieces of clipped
+// triangles, the statistics.
+void merge_chunks(const FrameInputs& in, Frame& f, RasterStats& st) {
+    const int nchunks = f.nchunks;
     size_t overflow = 0;
     for (int c = 0; c < nchunks; ++c) {
-        if (f.chunks[c].bad_index != SIZE_MAX) throw_bad_index(mesh, f.chunks[c].bad_index);
+        if (f.chunks[c].bad_index != SIZE_MAX) throw_bad_index(*in.mesh, f.chunks[c].bad_index);
         overflow += f.chunks[c].overflow.size();
     }
-    if (ntri + overflow >= size_t(kNoRecord))
+    if (in.ntri + overflow >= size_t(kNoRecord))
         throw Error("rasterize: more than 2^32 - 1 triangles after clipping");
     f.bins.resize(size_t(nchunks));
     f.overflow_normals.clear();
@@ -894,26 +923,77 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
     const double t0 = now_ms();
     FrameLease lease;
     Frame& f = *lease;
-    setup_and_bin(mesh, view, projection, params, st, f);
+    FrameInputs in;
+    prepare_frame(mesh, view, projection, params, st, f, in);
     const int W = params.width, H = params.height, threads = std::max(1, params.threads);
-    for (FloatPlane* p : {&g.depth, &g.nx, &g.ny, &g.nz}) p->resize(W, H);
-    g.prim_id.resize(W, H);
-    const double t1 = now_ms();
-    st.setup_ms = t1 - t0;
-
     const BandKernel kernel = pick_kernel(&st.kernel);
-    parallel_chunks(threads, f.s.ntiles, 1, [&](int begin, int end) {
-        for (int tile = begin; tile < end; ++tile) {
-            BandJob j = band_job(f, tile);
-            j.stride = g.depth.stride();
-            j.depth = g.depth.data();
-            j.prim = g.prim_id.data();
-            j.nx = g.nx.data();
-            j.ny = g.ny.data();
-            j.nz = g.nz.data();
-            kernel(j);
+
+    // One parallel region per frame: a list of tasks (vertex chunks, triangle chunks, one merge,
+    // tiles) claimed in order from one counter, each waiting only for what it reads. A thread that
+    // joins late (waking a pool thread can take milliseconds on a loaded machine) simply claims
+    // later tasks; no thread waits for one that has not started, since every task of an earlier
+    // stage was claimed by a running thread. Outputs depend only on the task, never on who ran it.
+    const int nv = in.vertex_chunks, nt = in.triangle_chunks, ntiles = f.s.ntiles;
+    const int merge_task = nv + nt, total = merge_task + 1 + ntiles;
+    std::atomic<int> next{0}, vertices_done{0}, triangles_done{0}, merged{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr error;
+    std::mutex error_lock;
+    double t1 = t0;
+    auto wait_for = [&](const std::atomic<int>& count, int target) {
+        for (int spin = 0; count.load(std::memory_order_acquire) < target; ++spin) {
+            if (failed.load(std::memory_order_relaxed)) return false;
+            if (spin < 2048)
+                _mm_pause();
+            else
+                std::this_thread::yield();
         }
-    });
+        return true;
+    };
+    auto worker = [&] {
+        for (;;) {
+            const int k = next.fetch_add(1, std::memory_order_relaxed);
+            if (k >= total || failed.load(std::memory_order_relaxed)) return;
+            try {
+                if (k < nv) {
+                    vertex_chunk(in, f, k);
+                    vertices_done.fetch_add(1, std::memory_order_release);
+                } else if (k < merge_task) {
+                    if (!wait_for(vertices_done, nv)) return;
+                    triangle_chunk(in, f, k - nv);
+                    triangles_done.fetch_add(1, std::memory_order_release);
+                } else if (k == merge_task) {
+                    if (!wait_for(triangles_done, nt)) return;
+                    merge_chunks(in, f, st);
+                    for (FloatPlane* p : {&g.depth, &g.nx, &g.ny, &g.nz}) p->resize(W, H);
+                    g.prim_id.resize(W, H);
+                    t1 = now_ms();
+                    merged.store(1, std::memory_order_release);
+                } else {
+                    if (!wait_for(merged, 1)) return;
+                    BandJob j = band_job(f, k - merge_task - 1);
+                    j.stride = g.depth.stride();
+                    j.depth = g.depth.data();
+                    j.prim = g.prim_id.data();
+                    j.nx = g.nx.data();
+                    j.ny = g.ny.data();
+                    j.nz = g.nz.data();
+                    kernel(j);
+                }
+            } catch (...) {
+                std::lock_guard<std::mutex> guard(error_lock);
+                if (!error) error = std::current_exception();
+                failed.store(true);
+                return;
+            }
+        }
+    };
+    if (threads == 1)
+        worker();
+    else
+        parallel_chunks(threads, threads, 1, [&](int, int) { worker(); });
+    if (error) std::rethrow_exception(error);
+    st.setup_ms = t1 - t0;
     st.raster_ms = now_ms() - t1; // scan conversion and the resolve, fused per tile
     if (stats) *stats = st;
 }
@@ -923,9 +1003,18 @@ Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const gl
     RasterStats st;
     FrameLease lease;
     Frame& f = *lease;
-    setup_and_bin(mesh, view, projection, params, st, f);
+    FrameInputs in;
+    prepare_frame(mesh, view, projection, params, st, f, in);
+    const int threads = std::max(1, params.threads);
+    parallel_chunks(threads, in.vertex_chunks, 1, [&](int b, int e) {
+        for (int c = b; c < e; ++c) vertex_chunk(in, f, c);
+    });
+    parallel_chunks(threads, in.triangle_chunks, 1, [&](int b, int e) {
+        for (int c = b; c < e; ++c) triangle_chunk(in, f, c);
+    });
+    merge_chunks(in, f, st);
     Plane<uint32_t> count(params.width, params.height, 0u);
-    parallel_chunks(std::max(1, params.threads), f.s.ntiles, 1, [&](int begin, int end) {
+    parallel_chunks(threads, f.s.ntiles, 1, [&](int begin, int end) {
         for (int tile = begin; tile < end; ++tile) {
             const BandJob j = band_job(f, tile);
             for (int c = 0; c < j.nchunks; ++c) {

@@ -80,7 +80,30 @@ long involuntary_switches() {
     return ru.ru_nivcsw;
 }
 
-Timing time_frames(int runs, const std::function<const Frame&()>& frame) {
+namespace {
+// Runnable threads on the machine right now (ours included), from /proc/stat.
+int procs_running() {
+    std::ifstream stat("/proc/stat");
+    for (std::string line; std::getline(stat, line);)
+        if (line.rfind("procs_running ", 0) == 0) return std::atoi(line.c_str() + 14);
+    return 1;
+}
+} // namespace
+
+bool wait_for_quiet(double max_wait_s) {
+    // Quiet = nobody but this thread runnable for 0.5 s in a row, polled every 50 ms.
+    const double start = now_ms();
+    int quiet_polls = 0;
+    while (now_ms() - start < max_wait_s * 1000.0) {
+        quiet_polls = procs_running() <= 1 ? quiet_polls + 1 : 0;
+        if (quiet_polls >= 10) return true;
+        usleep(50000);
+    }
+    return false;
+}
+
+Timing time_frames(int runs, double quiet_wait_s, const std::function<const Frame&()>& frame) {
+    const bool quiet_start = wait_for_quiet(quiet_wait_s);
     frame();
     std::vector<double> tr, ts, tb, cr, cs, cb;
     for (int attempt = 0; attempt < 4 * runs && int(tr.size()) < runs; ++attempt) {
@@ -92,10 +115,18 @@ Timing time_frames(int runs, const std::function<const Frame&()>& frame) {
         (quiet ? tb : cb).push_back(f.blur_ms);
     }
     Timing t;
+    t.waited_quiet = quiet_start;
     t.rejected = int(cr.size());
     for (size_t i = 0; int(tr.size()) < runs && i < cr.size(); ++i, ++t.contended)
         tr.push_back(cr[i]), ts.push_back(cs[i]), tb.push_back(cb[i]);
     t.raster = median(tr), t.ssao = median(ts), t.blur = median(tb);
+    auto least = [](const std::vector<double>& a, const std::vector<double>& b) {
+        double m = INFINITY;
+        for (double v : a) m = std::min(m, v);
+        for (double v : b) m = std::min(m, v);
+        return m;
+    };
+    t.raster_min = least(tr, cr), t.ssao_min = least(ts, cs), t.blur_min = least(tb, cb);
     return t;
 }
 
@@ -305,6 +336,8 @@ const char* kUsage =
     "  --offsets LIST      epsilon study offsets in ulps of the coordinate magnitude\n"
     "  --ray-counts LIST   mc-error study ray counts (default 64,256,1024)\n"
     "  --pin-cpu N         CPU for the 1-thread timings (default 0; -1: no pinning)\n"
+    "  --quiet-wait S      before each timed configuration, wait up to S seconds (default 60)\n"
+    "                      until no other process is runnable\n"
     "  --no-plots          do not run gnuplot\n";
 
 Options parse(int argc, char** argv) {
@@ -370,7 +403,9 @@ Options parse(int argc, char** argv) {
         } else if (a == "--ray-counts") {
             o.ray_counts.clear();
             for (const std::string& s : split(value(), ',')) o.ray_counts.push_back(to_int(s, a));
-        } else if (a == "--pin-cpu")
+        } else if (a == "--quiet-wait")
+            o.quiet_wait = to_double(value(), a);
+        else if (a == "--pin-cpu")
             o.pin_cpu = to_int(value(), a);
         else if (a == "--no-plots")
             o.plots = false;

@@ -33,8 +33,9 @@ struct Options {
     std::vector<double> offsets; // epsilon study (ulps); empty = built-in list
     std::vector<int> ray_counts; // mc-error study; empty = built-in list
     int pin_cpu = 0;             // CPU for 1-thread timings (-1: no pinning)
-    bool plots = true;           // run gnuplot after the sweep
-    std::string command_line;    // as typed, for the Markdown
+    double quiet_wait = 60;   // seconds to wait for a quiet machine before each timed configuration
+    bool plots = true;        // run gnuplot after the sweep
+    std::string command_line; // as typed, for the Markdown
 };
 
 struct LoadedScene {
@@ -81,10 +82,14 @@ double single_estimate_rmse(const FloatPlane& a, const FloatPlane& b, const GBuf
 // (involuntary context switches <= 1), at most 4 x runs attempts; if the machine never goes quiet
 // the preempted frames fill up and are counted as `contended`. Medians per pass.
 struct Timing {
-    double raster = 0, ssao = 0, blur = 0;
+    double raster = 0, ssao = 0, blur = 0;             // medians
+    double raster_min = 0, ssao_min = 0, blur_min = 0; // minima over every attempt
     int rejected = 0, contended = 0;
+    bool waited_quiet = false; // the machine went quiet before the first frame
 };
-Timing time_frames(int runs, const std::function<const Frame&()>& frame);
+Timing time_frames(int runs, double quiet_wait_s, const std::function<const Frame&()>& frame);
+// Waits until no other thread on the machine is runnable for 0.5 s (true) or max_wait_s passed.
+bool wait_for_quiet(double max_wait_s);
 double median(std::vector<double> v);
 
 // Machine and run description for the Markdown headers.

@@ -239,7 +239,7 @@ int run_radius(const Options& opt) {
                     p.samples = n;
                     p.blur = b;
                     Frame fr;
-                    const Timing tm = time_frames(opt.runs, [&]() -> const Frame& {
+                    const Timing tm = time_frames(opt.runs, opt.quiet_wait, [&]() -> const Frame& {
                         fr = render_frame(s.scene.mesh, cam, p, KernelPath::automatic, threads);
                         return fr;
                     });

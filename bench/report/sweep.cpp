@@ -22,7 +22,8 @@ struct Row {
     int width = 0, height = 0, samples = 0, threads = 0;
     BlurMode blur = BlurMode::none;
     uint64_t pixels = 0;
-    double raster_ms = 0, ssao_ms = 0, blur_ms = 0;
+    double raster_ms = 0, ssao_ms = 0, blur_ms = 0;    // medians
+    double raster_min = 0, ssao_min = 0, blur_min = 0; // minima (CSV only)
     reference::ErrorStats conv, rt;
     uint64_t ao_hash = 0;
     bool front_conv = false, front_rt = false; // Pareto-optimal in (ssao + blur ms, RMSE)
@@ -79,15 +80,16 @@ void mark_fronts(std::vector<Row>& rows) {
 std::string csv(const std::vector<Row>& rows) {
     std::string s = "scene,width,height,foreground_pixels,samples,blur,threads,raster_ms,ssao_ms,"
                     "blur_ms,conv_rmse,conv_mae,conv_p99,conv_bias,rt_rmse,rt_mae,rt_p99,rt_bias,"
-                    "front_conv,front_rt,frames_retimed,frames_contended,ao_hash\n";
+                    "front_conv,front_rt,frames_retimed,frames_contended,raster_min_ms,ssao_min_ms,"
+                    "blur_min_ms,ao_hash\n";
     for (const Row& r : rows)
         s += fmt("%s,%d,%d,%llu,%d,%s,%d,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
-                 "%d,%d,%d,%d,%s\n",
+                 "%d,%d,%d,%d,%.3f,%.3f,%.3f,%s\n",
                  r.scene.c_str(), r.width, r.height, (unsigned long long)r.pixels, r.samples,
                  to_string(r.blur), r.threads, r.raster_ms, r.ssao_ms, r.blur_ms, r.conv.rmse,
                  r.conv.mae, r.conv.p99, r.conv.bias, r.rt.rmse, r.rt.mae, r.rt.p99, r.rt.bias,
-                 int(r.front_conv), int(r.front_rt), r.rejected, r.contended,
-                 hash_hex(r.ao_hash).c_str());
+                 int(r.front_conv), int(r.front_rt), r.rejected, r.contended, r.raster_min,
+                 r.ssao_min, r.blur_min, hash_hex(r.ao_hash).c_str());
     return s;
 }
 
@@ -133,6 +135,14 @@ std::string markdown(const Options& opt, const std::vector<Row>& rows,
              "count can fix (depth buffer only, ball kernel, distance to the occluder instead of "
              "along the ray; see reference/README.md).\n\n",
              opt.rays, opt.rays / 2);
+    int clean = 0, kept = 0;
+    for (const Row& r : rows) clean += r.contended == 0, kept += r.contended;
+    s += fmt("Timing hygiene (the machine is shared): before each configuration the sweep waits up "
+             "to %g s for no other runnable process; a frame during which another process "
+             "preempted ours (more than one involuntary context switch) is timed again, up to %d "
+             "attempts; %d of %zu configurations got %d clean frames, the others kept %d "
+             "preempted frames in total (CSV column frames_contended).\n\n",
+             opt.quiet_wait, 4 * opt.runs, clean, rows.size(), opt.runs, kept);
     s += "RMSE / MAE / P99 = root-mean-square, mean and 99th-percentile absolute error. "
          "`C` / `R`: on the Pareto front of (SSAO + blur ms, RMSE) against the converged / "
          "ray-traced reference, among the configurations of that scene, size and thread count " +
@@ -298,13 +308,17 @@ int run_sweep(const Options& opt) {
                         p.samples = n;
                         p.blur = b;
                         Frame f;
-                        const Timing tm = time_frames(opt.runs, [&]() -> const Frame& {
-                            f = render_frame(s.scene.mesh, cam, p, KernelPath::automatic, threads);
-                            return f;
-                        });
+                        const Timing tm =
+                            time_frames(opt.runs, opt.quiet_wait, [&]() -> const Frame& {
+                                f = render_frame(s.scene.mesh, cam, p, KernelPath::automatic,
+                                                 threads);
+                                return f;
+                            });
                         Row r;
                         r.raster_ms = tm.raster, r.ssao_ms = tm.ssao, r.blur_ms = tm.blur;
                         r.rejected = tm.rejected, r.contended = tm.contended;
+                        r.raster_min = tm.raster_min, r.ssao_min = tm.ssao_min;
+                        r.blur_min = tm.blur_min;
                         r.scene = name, r.width = w, r.height = h, r.samples = n, r.blur = b;
                         r.threads = threads;
                         r.ao_hash = hash_plane(f.ao);

@@ -45,11 +45,15 @@ int main(int argc, char** argv) {
                 p.samples = n;
                 p.radius = default_radius(s.mesh);
                 std::vector<std::vector<double>> t(paths.size() * 2);
+                // Steady state, as in an application's frame loop: output and scratch planes are
+                // reused, so the times are the kernel's, not fresh pages being faulted in.
+                FloatPlane ao;
+                SsaoWorkspace ws;
                 for (int r = -1; r < repeats; ++r)
                     for (size_t k = 0; k < paths.size(); ++k)
                         for (int threads : {1, 2}) {
                             const double a = bench::now_ms();
-                            const FloatPlane ao = compute_ao(g, proj, p, paths[k], threads);
+                            compute_ao(g, proj, p, paths[k], threads, ao, ws);
                             const double ms = bench::now_ms() - a;
                             if (r >= 0) t[k * 2 + (threads - 1)].push_back(ms);
                         }
@@ -73,9 +77,11 @@ int main(int argc, char** argv) {
                 for (KernelPath k : paths)
                     for (int threads : {1, 2}) {
                         std::vector<double> v;
+                        FloatPlane out;
+                        SsaoWorkspace ws;
                         for (int r = -1; r < repeats; ++r) {
                             const double a = bench::now_ms();
-                            const FloatPlane out = blur_ao(ao, g, proj, p, k, threads);
+                            blur_ao(ao, g, proj, p, k, threads, out, ws);
                             if (r >= 0) v.push_back(bench::now_ms() - a);
                         }
                         char buf[32];

@@ -2,6 +2,7 @@
 // determinism and cache; the error statistics; and the default preset's error against both
 // references on a small scene (bounds from bench/results/README.md, "tests").
 #include <catch2/catch.hpp>
+#include <cstdio>
 
 // The reference library is optional (it needs Embree); without it this file has no tests.
 #if __has_include("ssao/reference/reference.h")
@@ -22,9 +23,13 @@ using namespace ssao::reference;
 
 namespace {
 
-// Bounds of the default preset's error at CornellBox 160x90 (measured; see the last test).
-constexpr double kTestGrainRmse = 1.0, kTestGrainP99 = 1.0;
-constexpr double kTestAccuracyRmse = 1.0, kTestAccuracyP99 = 1.0;
+// Bounds of the default preset's error at CornellBox 160x90 (the last test). Measured at commit
+// ddfc3da: grain RMSE 0.00794, P99 0.0431; accuracy RMSE 0.0734, P99 0.3605. The output is
+// deterministic, so the ~25% headroom is not for noise: it lets an intended change elsewhere
+// (a fill-rule tie-break, another kernel sequence) move a few edge pixels, while an error that
+// grows by a quarter (a blur that stops mixing, a wrong falloff or radius) fails.
+constexpr double kTestGrainRmse = 0.0100, kTestGrainP99 = 0.054;
+constexpr double kTestAccuracyRmse = 0.092, kTestAccuracyP99 = 0.45;
 
 GBuffer raster(const Mesh& mesh, const Camera& cam, int threads = 1) {
     RasterParams rp;
@@ -248,16 +253,16 @@ TEST_CASE("reference: foreground error statistics", "[reference]") {
     CHECK(e.max == Approx(1.89).epsilon(1e-5));
 }
 
-// The proposed interactive default (bench/results/README.md): 16 samples, box blur, R = 3% of
-// the bounding-box diagonal; every other field as SsaoParams has it. Bounds: the measured error
-// at 160x90 plus headroom (see the README), so a real regression fails and noise does not.
+// The default preset (bench/results/README.md): SsaoParams as it is (8 samples, box blur) with
+// R = default_radius, 3% of the bounding-box diagonal. Bounds: the measured error at 160x90 plus
+// headroom (see kTestGrainRmse), so a real regression fails and an intended small change passes.
 TEST_CASE("reference: the default preset stays close to both references", "[reference]") {
     const Scene s = small_cornell();
     const GBuffer g = raster(s.mesh, s.camera);
     const Projection proj = make_projection(projection_matrix(s.camera));
     SsaoParams preset;
-    preset.samples = 16;
-    preset.blur = BlurMode::box;
+    REQUIRE(preset.samples == 8);
+    REQUIRE(preset.blur == BlurMode::box);
     preset.radius = default_radius(s.mesh);
     const FloatPlane raw = compute_ao(g, proj, preset, KernelPath::automatic, 2);
     const FloatPlane ours = blur_ao(raw, g, proj, preset, KernelPath::automatic, 2);
@@ -273,6 +278,9 @@ TEST_CASE("reference: the default preset stays close to both references", "[refe
 
     const ErrorStats grain = compare_foreground(ours, conv, g);
     const ErrorStats accuracy = compare_foreground(ours, rt, g);
+    std::printf("default preset at CornellBox 160x90: grain RMSE %.5f P99 %.5f, accuracy RMSE %.5f "
+                "P99 %.5f\n",
+                grain.rmse, grain.p99, accuracy.rmse, accuracy.p99);
     INFO("grain RMSE " << grain.rmse << " P99 " << grain.p99 << "; accuracy RMSE " << accuracy.rmse
                        << " P99 " << accuracy.p99);
     CHECK(grain.rmse < kTestGrainRmse);

@@ -146,7 +146,7 @@ void render_usage() {
         "  --out PREFIX            output prefix (default: FILE's stem, in the current folder)\n"
         "  --repeat K              render K times, print the median time of each pass\n"
         "  --json                  print one JSON object (keys in README, 'ssao render --json')\n"
-        "  --samples N             SSAO samples per pixel, 1..4096 (default 16)\n"
+        "  --samples N             SSAO samples per pixel, 1..4096 (default 8)\n"
         "  --radius R              eye-space radius (default: 3%% of the scene's bounding-box "
         "diagonal)\n"
         "  --bias B                depth bias as a fraction of R (default 0.02)\n"

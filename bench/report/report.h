@@ -27,7 +27,7 @@ struct Options {
     int converged_samples = 4096;  // kernel size of the converged SSAO
     int converged_seeds = 4;       // converged SSAO = mean of this many seeds
     double radius_fraction = 0.03; // R = fraction * bounding-box diagonal
-    int preset_samples = 16;       // "ours at the default" in the strips
+    int preset_samples = 8;        // "ours at the default" in the strips (SsaoParams defaults)
     BlurMode preset_blur = BlurMode::box;
     std::vector<double> fractions{0.01, 0.02, 0.03, 0.05, 0.08}; // radius study
     std::vector<double> offsets; // epsilon study (ulps); empty = built-in list

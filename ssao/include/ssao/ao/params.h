@@ -12,8 +12,10 @@ enum class KernelPath { automatic, scalar, sse, avx2, avx512 };
 // Defaults are documented here and in README.md ("The algorithm"). Golden tests and benchmarks set
 // every field explicitly, so a change of default never changes their expectations.
 struct SsaoParams {
-    // N kernel vectors per pixel, 1..4096.
-    int samples = 16;
+    // N kernel vectors per pixel, 1..4096. The default preset (8 samples, box blur, radius 3% of
+    // the bounding-box diagonal) is the point of the measured speed/error front chosen for
+    // interactive use: bench/results/README.md.
+    int samples = 8;
     // Eye-space sampling radius R in scene units, > 0 (the tool's default: ssao::default_radius).
     float radius = 0.5f;
     // Occluded only if the occluder is in front of the sample, and (with normals) above the

@@ -32,10 +32,12 @@ run_target() {
   # KiB, mesh files of 64 KiB still parse in milliseconds.
   local max_len=65536
   [ "$t" = raster ] && max_len=4096
+  # libFuzzer exits on a corpus folder that does not exist (git keeps no empty regressions/).
+  local inputs=("$corpus") d
+  for d in "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t"; do [ -d "$d" ] && inputs+=("$d"); done
   nice -n 15 "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 \
     -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 \
-    -artifact_prefix="$artifacts/" "$corpus" "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t" \
-    >"$log" 2>&1
+    -artifact_prefix="$artifacts/" "${inputs[@]}" >"$log" 2>&1
 }
 declare -A pid
 for t in "${targets[@]}"; do

@@ -23,6 +23,10 @@ struct AoJob {
     // Noise texture, row-major, noise_size^2 entries.
     const float *rx, *ry, *rz;
     int noise_size;
+    // The same texture repeated along the image's rows, so that a group of pixels loads its noise
+    // vectors instead of looking them up lane by lane: for each noise row r, three rows of `stride`
+    // floats (x, y, z) at noise_rows + 3 r stride, entry x = texture[r][x % noise_size].
+    const float* noise_rows;
     bool hemisphere;
     // Projection (see Projection in ssao.h).
     float p00, p11, inv_p00, inv_p11, inv_p32, p22_over_p32;

@@ -135,6 +135,17 @@ void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& para
             for (size_t x = size_t(g.width()); x < stride; ++x) e[x] = 1.0f;
         }
     });
+    const size_t g_stride = g.depth.stride();
+    std::vector<float>& noise_rows = ws.noise_rows;
+    noise_rows.resize(3 * size_t(params.noise_size) * g_stride);
+    for (int r = 0; r < params.noise_size; ++r)
+        for (size_t x = 0; x < g_stride; ++x) {
+            const size_t at = size_t(r * params.noise_size) + x % size_t(params.noise_size);
+            float* row = noise_rows.data() + 3 * size_t(r) * g_stride;
+            row[x] = rx[at];
+            row[g_stride + x] = ry[at];
+            row[2 * g_stride + x] = rz[at];
+        }
     detail::AoJob j;
     j.depth = g.depth.data();
     j.nx = g.nx.data();
@@ -155,6 +166,7 @@ void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& para
     j.ry = ry.data();
     j.rz = rz.data();
     j.noise_size = params.noise_size;
+    j.noise_rows = noise_rows.data();
     j.hemisphere = params.hemisphere;
     j.p00 = proj.p00;
     j.p11 = proj.p11;

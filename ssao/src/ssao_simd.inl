@@ -62,6 +62,10 @@ inline PixelGroup begin_group(const AoJob& j, int x0, int y) {
     const size_t row = size_t(y) * j.stride;
     const F depth = L::load(j.depth + row + size_t(x0));
     g.foreground = L::lt(depth, L::set1(1.0f));
+    g.occlusion = L::zero();
+    // A group of background pixels needs nothing more: the caller skips its samples and its AO is
+    // 1 as in the reference (the set-up's divisions and square root are most of its cost).
+    if (!L::any(g.foreground)) return g;
 
     const F x = L::add(L::set1(float(x0)), L::iota());
     const F u = L::div(L::add(x, L::set1(0.5f)), L::set1(float(j.width)));
@@ -70,15 +74,8 @@ inline PixelGroup begin_group(const AoJob& j, int x0, int y) {
     g.p = reconstruct_eye_position(j, L::sub(L::mul(u, two), one), L::sub(L::mul(v, two), one),
                                    L::sub(L::mul(depth, two), one));
 
-    alignas(64) float rx[L::kWidth], ry[L::kWidth], rz[L::kWidth];
-    const int noise_row = (y % j.noise_size) * j.noise_size;
-    for (int l = 0; l < L::kWidth; ++l) {
-        const int at = noise_row + (x0 + l) % j.noise_size;
-        rx[l] = j.rx[at];
-        ry[l] = j.ry[at];
-        rz[l] = j.rz[at];
-    }
-    g.rvec = {L::load(rx), L::load(ry), L::load(rz)};
+    const float* noise = j.noise_rows + 3 * size_t(y % j.noise_size) * j.stride + size_t(x0);
+    g.rvec = {L::load(noise), L::load(noise + j.stride), L::load(noise + 2 * j.stride)};
 
     if (j.hemisphere) {
         V3 n = {L::load(j.nx + row + size_t(x0)), L::load(j.ny + row + size_t(x0)),
@@ -99,7 +96,6 @@ inline PixelGroup begin_group(const AoJob& j, int x0, int y) {
         g.n = n;
         g.b = cross3(n, g.t);
     }
-    g.occlusion = L::zero();
     return g;
 }
 
@@ -159,15 +155,13 @@ void ao_rows(const AoJob& j, int y0, int y1) {
         float* out = j.out + size_t(y) * j.stride;
         for (int x = 0; x < j.width; x += kGroups * L::kWidth) {
             PixelGroup g[kGroups];
-            int groups = 0;
-            bool any_foreground = false;
+            int groups = 0, active[kGroups], n_active = 0;
             for (; groups < kGroups && x + groups * L::kWidth < j.width; ++groups) {
                 g[groups] = begin_group(j, x + groups * L::kWidth, y);
-                any_foreground = any_foreground || L::any(g[groups].foreground);
+                if (L::any(g[groups].foreground)) active[n_active++] = groups;
             }
-            if (any_foreground)
-                for (int i = 0; i < j.samples; ++i)
-                    for (int k = 0; k < groups; ++k) add_sample(j, g[k], i);
+            for (int i = 0; i < j.samples; ++i)
+                for (int a = 0; a < n_active; ++a) add_sample(j, g[active[a]], i);
             for (int k = 0; k < groups; ++k) {
                 const F ao = L::sub(one, L::div(g[k].occlusion, samples));
                 L::store(out + x + k * L::kWidth, L::select(g[k].foreground, ao, one));

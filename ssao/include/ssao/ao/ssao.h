@@ -1,6 +1,8 @@
 // Screen-space ambient occlusion from a G-buffer, and the blurs that remove its grain.
 #pragma once
 
+#include <vector>
+
 #include <glm/mat4x4.hpp>
 
 #include "ssao/ao/params.h"
@@ -35,6 +37,7 @@ FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& gbuffer, const Projectio
 // the size does not change (fresh pages cost more than a blur pass here).
 struct SsaoWorkspace {
     FloatPlane eye_inv_w, eye_distance, blur_tmp;
+    std::vector<float> noise_rows; // the noise tile repeated along a row (see AoJob::noise_rows)
 };
 void compute_ao(const GBuffer& gbuffer, const Projection& projection, const SsaoParams& params,
                 KernelPath path, int threads, FloatPlane& out, SsaoWorkspace& workspace);

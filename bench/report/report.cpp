@@ -88,22 +88,22 @@ int procs_running() {
         if (line.rfind("procs_running ", 0) == 0) return std::atoi(line.c_str() + 14);
     return 1;
 }
-} // namespace
 
-bool wait_for_quiet(double max_wait_s) {
-    // Quiet = nobody but this thread runnable for 0.5 s in a row, polled every 50 ms.
+// Waits until no other thread on the machine has been runnable for 0.5 s (polled every 50 ms),
+// or max_wait_s passed.
+void wait_for_quiet(double max_wait_s) {
     const double start = now_ms();
     int quiet_polls = 0;
     while (now_ms() - start < max_wait_s * 1000.0) {
         quiet_polls = procs_running() <= 1 ? quiet_polls + 1 : 0;
-        if (quiet_polls >= 10) return true;
+        if (quiet_polls >= 10) return;
         usleep(50000);
     }
-    return false;
 }
+} // namespace
 
 Timing time_frames(int runs, double quiet_wait_s, const std::function<const Frame&()>& frame) {
-    const bool quiet_start = wait_for_quiet(quiet_wait_s);
+    wait_for_quiet(quiet_wait_s);
     frame();
     std::vector<double> tr, ts, tb, cr, cs, cb;
     for (int attempt = 0; attempt < 4 * runs && int(tr.size()) < runs; ++attempt) {
@@ -115,7 +115,6 @@ Timing time_frames(int runs, double quiet_wait_s, const std::function<const Fram
         (quiet ? tb : cb).push_back(f.blur_ms);
     }
     Timing t;
-    t.waited_quiet = quiet_start;
     t.rejected = int(cr.size());
     for (size_t i = 0; int(tr.size()) < runs && i < cr.size(); ++i, ++t.contended)
         tr.push_back(cr[i]), ts.push_back(cs[i]), tb.push_back(cb[i]);

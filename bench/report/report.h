@@ -85,11 +85,8 @@ struct Timing {
     double raster = 0, ssao = 0, blur = 0;             // medians
     double raster_min = 0, ssao_min = 0, blur_min = 0; // minima over every attempt
     int rejected = 0, contended = 0;
-    bool waited_quiet = false; // the machine went quiet before the first frame
 };
 Timing time_frames(int runs, double quiet_wait_s, const std::function<const Frame&()>& frame);
-// Waits until no other thread on the machine is runnable for 0.5 s (true) or max_wait_s passed.
-bool wait_for_quiet(double max_wait_s);
 double median(std::vector<double> v);
 
 // Machine and run description for the Markdown headers.

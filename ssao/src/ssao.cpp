@@ -49,8 +49,9 @@ Projection make_projection(const glm::mat4& m) {
         !std::isfinite(m[0][0]) || !std::isfinite(m[1][1]) || !std::isfinite(m[2][2]) ||
         !std::isfinite(m[3][2]))
         throw Error("SSAO needs a symmetric GL perspective projection (glm::perspective form)");
-    // 0 < near < far exactly when P22 < -1 and P32 < 0 (near = P32 / (P22 - 1), far = P32 / (P22 + 1));
-    // anything else puts the far plane behind the eye and the reconstruction divides by zero.
+    // 0 < near < far exactly when P22 < -1 and P32 < 0, since near = P32 / (P22 - 1) and
+    // far = P32 / (P22 + 1); anything else puts the far plane behind the eye and the
+    // reconstruction divides by zero.
     if (!(m[2][2] < -1.0f) || !(m[3][2] < 0.0f))
         throw Error("SSAO needs a projection with 0 < near < far (P[2][2] < -1 and P[3][2] < 0)");
     Projection p;
@@ -135,23 +136,25 @@ void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& para
             for (size_t x = size_t(g.width()); x < stride; ++x) e[x] = 1.0f;
         }
     });
-    const size_t g_stride = g.depth.stride();
+    // AoJob::noise_rows, padding included (the kernels index it with the G-buffer's stride).
+    const size_t ns = size_t(params.noise_size), g_stride = g.depth.stride();
     std::vector<float>& noise_rows = ws.noise_rows;
-    noise_rows.resize(3 * size_t(params.noise_size) * g_stride);
-    for (int r = 0; r < params.noise_size; ++r)
+    noise_rows.resize(3 * ns * g_stride);
+    for (size_t r = 0; r < ns; ++r) {
+        float* row = noise_rows.data() + 3 * r * g_stride;
         for (size_t x = 0; x < g_stride; ++x) {
-            const size_t at = size_t(r * params.noise_size) + x % size_t(params.noise_size);
-            float* row = noise_rows.data() + 3 * size_t(r) * g_stride;
+            const size_t at = r * ns + x % ns;
             row[x] = rx[at];
             row[g_stride + x] = ry[at];
             row[2 * g_stride + x] = rz[at];
         }
+    }
     detail::AoJob j;
     j.depth = g.depth.data();
     j.nx = g.nx.data();
     j.ny = g.ny.data();
     j.nz = g.nz.data();
-    j.stride = g.depth.stride();
+    j.stride = g_stride;
     j.width = g.width();
     j.height = g.height();
     j.eye_inv_w = eye_inv_w.data();

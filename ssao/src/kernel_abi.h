@@ -27,6 +27,10 @@ struct AoJob {
     // vectors instead of looking them up lane by lane: for each noise row r, three rows of `stride`
     // floats (x, y, z) at noise_rows + 3 r stride, entry x = texture[r][x % noise_size].
     const float* noise_rows;
+    // Step 1's per-column factor of the eye position, ndc_x(x) inv_p00 with ndc_x(x) =
+    // ((x + 0.5) / width) 2 - 1, evaluated as the reference does (same bits), `stride` entries:
+    // with eye_inv_w it turns the kernels' set-up of F into two multiplications, no division.
+    const float* ndc_x_inv_p00;
     bool hemisphere;
     // Projection (see Projection in ssao.h).
     float p00, p11, inv_p00, inv_p11, inv_p32, p22_over_p32;

@@ -42,16 +42,13 @@ struct Lanes {
         return _mm_add_epi32(_mm_mullo_epi32(a, _mm_set1_epi32(s)), b);
     }
     static I iload(const int* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
-    // No gather instruction before AVX2: lane by lane, only where the mask is set.
+    // No gather instruction before AVX2: four scalar loads, then the fallback blended in. Every
+    // lane loads, masked or not, so masked-off lanes must hold an in-bounds index (the kernel sets
+    // them to 0); a branch per lane would mispredict on the random masks of screen-edge samples.
     static F gather(const float* base, I idx, M m, F fallback) {
-        alignas(16) int i[4];
-        alignas(16) float r[4];
-        _mm_store_si128(reinterpret_cast<__m128i*>(i), idx);
-        _mm_store_ps(r, fallback);
-        const int bits = _mm_movemask_ps(m);
-        for (int l = 0; l < 4; ++l)
-            if (bits & (1 << l)) r[l] = base[i[l]];
-        return _mm_load_ps(r);
+        const F v = _mm_setr_ps(base[_mm_cvtsi128_si32(idx)], base[_mm_extract_epi32(idx, 1)],
+                                base[_mm_extract_epi32(idx, 2)], base[_mm_extract_epi32(idx, 3)]);
+        return _mm_blendv_ps(fallback, v, m);
     }
 };
 #elif defined(SSAO_ISA_AVX2)

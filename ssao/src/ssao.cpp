@@ -149,6 +149,13 @@ void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& para
             row[2 * g_stride + x] = rz[at];
         }
     }
+    // AoJob::ndc_x_inv_p00, padding included, in the reference's order of operations.
+    std::vector<float>& ndc_x_inv_p00 = ws.ndc_x_inv_p00;
+    ndc_x_inv_p00.resize(g_stride);
+    for (size_t x = 0; x < g_stride; ++x) {
+        const float u = (float(x) + 0.5f) / float(g.width());
+        ndc_x_inv_p00[x] = (u * 2.0f - 1.0f) * proj.inv_p00;
+    }
     detail::AoJob j;
     j.depth = g.depth.data();
     j.nx = g.nx.data();
@@ -170,6 +177,7 @@ void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& para
     j.rz = rz.data();
     j.noise_size = params.noise_size;
     j.noise_rows = noise_rows.data();
+    j.ndc_x_inv_p00 = ndc_x_inv_p00.data();
     j.hemisphere = params.hemisphere;
     j.p00 = proj.p00;
     j.p11 = proj.p11;

@@ -35,13 +35,6 @@ inline V3 select3(M m, const V3& a, const V3& b) {
     return {L::select(m, a.x, b.x), L::select(m, a.y, b.y), L::select(m, a.z, b.z)};
 }
 
-inline V3 reconstruct_eye_position(const AoJob& j, F ndc_x, F ndc_y, F ndc_z) {
-    const F inv_w =
-        L::div(L::set1(1.0f), L::add(L::mul(ndc_z, L::set1(j.inv_p32)), L::set1(j.p22_over_p32)));
-    return {L::mul(L::mul(ndc_x, L::set1(j.inv_p00)), inv_w),
-            L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), inv_w), L::neg(inv_w)};
-}
-
 inline F occlusion_falloff(const AoJob& j, F distance) {
     const F t = L::mul(distance, L::set1(j.inv_radius));
     const F base = L::sub(L::set1(1.0f), t);
@@ -57,7 +50,7 @@ struct PixelGroup {
     F occlusion;
 };
 
-inline PixelGroup begin_group(const AoJob& j, int x0, int y) {
+inline PixelGroup begin_group(const AoJob& j, int x0, int y, float ndc_y_inv_p11) {
     PixelGroup g;
     const size_t row = size_t(y) * j.stride;
     const F depth = L::load(j.depth + row + size_t(x0));
@@ -67,12 +60,11 @@ inline PixelGroup begin_group(const AoJob& j, int x0, int y) {
     // 1 as in the reference (the set-up's divisions and square root are most of its cost).
     if (!L::any(g.foreground)) return g;
 
-    const F x = L::add(L::set1(float(x0)), L::iota());
-    const F u = L::div(L::add(x, L::set1(0.5f)), L::set1(float(j.width)));
-    const F v = L::div(L::add(L::set1(float(y)), L::set1(0.5f)), L::set1(float(j.height)));
-    const F two = L::set1(2.0f), one = L::set1(1.0f);
-    g.p = reconstruct_eye_position(j, L::sub(L::mul(u, two), one), L::sub(L::mul(v, two), one),
-                                   L::sub(L::mul(depth, two), one));
+    // reconstruct_eye_position of the reference, its factors precomputed with the same bits: 1 / w
+    // per pixel (AoJob::eye_inv_w), ndc_x inv_p00 per column, ndc_y inv_p11 per row.
+    const F inv_w = L::load(j.eye_inv_w + row + size_t(x0));
+    g.p = {L::mul(L::load(j.ndc_x_inv_p00 + size_t(x0)), inv_w),
+           L::mul(L::set1(ndc_y_inv_p11), inv_w), L::neg(inv_w)};
 
     const float* noise = j.noise_rows + 3 * size_t(y % j.noise_size) * j.stride + size_t(x0);
     g.rvec = {L::load(noise), L::load(noise + j.stride), L::load(noise + 2 * j.stride)};
@@ -141,9 +133,11 @@ inline void add_sample(const AoJob& j, PixelGroup& g, int i) {
     const V3 d = sub3(o, g.p);
     M occluded = L::ge(o.z, L::add(s.z, L::set1(j.bias_eye)));
     if (j.hemisphere) occluded = L::mand(occluded, L::gt(dot3(d, g.n), L::set1(j.bias_eye)));
+    occluded = L::mand(valid, occluded);
+    if (!L::any(occluded)) return; // adding 0 to every lane: skip the square root
     const F distance = L::sqrt(dot3(d, d));
     const F weight = occlusion_falloff(j, distance);
-    g.occlusion = L::add(g.occlusion, L::select(L::mand(valid, occluded), weight, L::zero()));
+    g.occlusion = L::add(g.occlusion, L::select(occluded, weight, L::zero()));
 }
 
 constexpr int kGroups = 4; // interleaved pixel groups per step
@@ -153,11 +147,13 @@ void ao_rows(const AoJob& j, int y0, int y1) {
     const F samples = L::set1(float(j.samples));
     for (int y = y0; y < y1; ++y) {
         float* out = j.out + size_t(y) * j.stride;
+        const float v = (float(y) + 0.5f) / float(j.height);
+        const float ndc_y_inv_p11 = (v * 2.0f - 1.0f) * j.inv_p11;
         for (int x = 0; x < j.width; x += kGroups * L::kWidth) {
             PixelGroup g[kGroups];
             int groups = 0, active[kGroups], n_active = 0;
             for (; groups < kGroups && x + groups * L::kWidth < j.width; ++groups) {
-                g[groups] = begin_group(j, x + groups * L::kWidth, y);
+                g[groups] = begin_group(j, x + groups * L::kWidth, y, ndc_y_inv_p11);
                 if (L::any(g[groups].foreground)) active[n_active++] = groups;
             }
             for (int i = 0; i < j.samples; ++i)
@@ -176,6 +172,11 @@ inline F tap_weight(const BlurJob& j, F centre, F tap) {
                      L::set1(1.0f), L::zero());
 }
 
+// Only the depth-aware blur tells background (eye distance +inf) apart; the box blur mixes it in.
+inline bool all_background(const BlurJob& j, F centre_depth) {
+    return j.depth_aware && !L::any(L::lt(centre_depth, L::set1(__builtin_inff())));
+}
+
 inline F blur_finish(const BlurJob& j, F sum, F weight, F centre_depth, F centre_value) {
     const F r = L::div(sum, j.depth_aware ? weight : L::set1(float(j.hi - j.lo + 1)));
     if (!j.depth_aware) return r;
@@ -191,6 +192,10 @@ void blur_h(const BlurJob& j, int y0, int y1) {
         for (int x = 0; x < j.width; x += L::kWidth) {
             const bool interior = x + j.lo >= 0 && x + L::kWidth - 1 + j.hi < j.width;
             const F centre = L::load(dz + x);
+            if (all_background(j, centre)) { // the reference copies background pixels through
+                L::store(out + x, L::load(in + x));
+                continue;
+            }
             F sum = L::zero(), weight = L::zero();
             for (int o = j.lo; o <= j.hi; ++o) {
                 F value, depth;
@@ -223,6 +228,10 @@ void blur_v(const BlurJob& j, int y0, int y1) {
         float* out = j.out + size_t(y) * j.stride;
         for (int x = 0; x < j.width; x += L::kWidth) {
             const F centre = L::load(dz + x);
+            if (all_background(j, centre)) {
+                L::store(out + x, L::load(j.in + size_t(y) * j.stride + size_t(x)));
+                continue;
+            }
             F sum = L::zero(), weight = L::zero();
             for (int o = j.lo; o <= j.hi; ++o) {
                 const int yt = y + o < 0 ? 0 : y + o >= j.height ? j.height - 1 : y + o;

@@ -37,7 +37,8 @@ FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& gbuffer, const Projectio
 // the size does not change (fresh pages cost more than a blur pass here).
 struct SsaoWorkspace {
     FloatPlane eye_inv_w, eye_distance, blur_tmp;
-    std::vector<float> noise_rows; // the noise tile repeated along a row (see AoJob::noise_rows)
+    std::vector<float> noise_rows;    // the noise tile repeated along a row (AoJob::noise_rows)
+    std::vector<float> ndc_x_inv_p00; // per column (AoJob::ndc_x_inv_p00)
 };
 void compute_ao(const GBuffer& gbuffer, const Projection& projection, const SsaoParams& params,
                 KernelPath path, int threads, FloatPlane& out, SsaoWorkspace& workspace);

@@ -91,7 +91,18 @@ inline PixelGroup begin_group(const AoJob& j, int x0, int y, float ndc_y_inv_p11
     return g;
 }
 
-inline void add_sample(const AoJob& j, PixelGroup& g, int i) {
+// A sample is taken in two halves so that the caller can issue the first half (projection, texel,
+// gather) of every interleaved group before it waits on any gather: the division-to-gather chain
+// of one group then overlaps those of the others instead of relying on the reorder window.
+struct SampleProbe {
+    V3 s;           // the sample's eye position; its depth A is s.z
+    F tex_x, tex_y; // the texel it projects to
+    F occluder_inv_w;
+    M valid; // in front of the eye and on screen, for a foreground pixel
+};
+
+// Step 2 and 3: the sample, its texel, the occluder's depth. False when no lane is valid.
+inline bool probe_sample(const AoJob& j, const PixelGroup& g, int i, SampleProbe& q) {
     const F kx = L::set1(j.kx[i]), ky = L::set1(j.ky[i]), kz = L::set1(j.kz[i]);
     V3 dir;
     if (j.hemisphere) {
@@ -103,37 +114,43 @@ inline void add_sample(const AoJob& j, PixelGroup& g, int i) {
         dir = sub3(V3{kx, ky, kz}, scale3(g.rvec, d2));
     }
     const F radius = L::set1(j.radius);
-    const V3 s = {L::add(g.p.x, L::mul(dir.x, radius)), L::add(g.p.y, L::mul(dir.y, radius)),
-                  L::add(g.p.z, L::mul(dir.z, radius))};
+    q.s = {L::add(g.p.x, L::mul(dir.x, radius)), L::add(g.p.y, L::mul(dir.y, radius)),
+           L::add(g.p.z, L::mul(dir.z, radius))};
 
-    const F clip_w = L::neg(s.z);
+    const F clip_w = L::neg(q.s.z);
     M valid = L::mand(g.foreground, L::gt(clip_w, L::zero()));
     const F inv_clip_w = L::div(L::set1(1.0f), clip_w);
-    const F sx = L::mul(L::mul(L::set1(j.p00), s.x), inv_clip_w);
-    const F sy = L::mul(L::mul(L::set1(j.p11), s.y), inv_clip_w);
+    const F sx = L::mul(L::mul(L::set1(j.p00), q.s.x), inv_clip_w);
+    const F sy = L::mul(L::mul(L::set1(j.p11), q.s.y), inv_clip_w);
     const F half = L::set1(0.5f);
     const F w = L::set1(float(j.width)), h = L::set1(float(j.height));
-    const F tex_x = L::floor(L::mul(L::add(L::mul(sx, half), half), w));
-    const F tex_y = L::floor(L::mul(L::add(L::mul(sy, half), half), h));
-    valid = L::mand(valid, L::mand(L::mand(L::ge(tex_x, L::zero()), L::lt(tex_x, w)),
-                                   L::mand(L::ge(tex_y, L::zero()), L::lt(tex_y, h))));
-    if (!L::any(valid)) return;
+    q.tex_x = L::floor(L::mul(L::add(L::mul(sx, half), half), w));
+    q.tex_y = L::floor(L::mul(L::add(L::mul(sy, half), half), h));
+    valid = L::mand(valid, L::mand(L::mand(L::ge(q.tex_x, L::zero()), L::lt(q.tex_x, w)),
+                                   L::mand(L::ge(q.tex_y, L::zero()), L::lt(q.tex_y, h))));
+    q.valid = valid;
+    if (!L::any(valid)) return false;
     // Invalid lanes may hold huge or NaN coordinates: their index is never dereferenced.
-    const L::I index = L::imul_add(L::to_int(L::select(valid, tex_y, L::zero())), int(j.stride),
-                                   L::to_int(L::select(valid, tex_x, L::zero())));
+    const L::I index = L::imul_add(L::to_int(L::select(valid, q.tex_y, L::zero())), int(j.stride),
+                                   L::to_int(L::select(valid, q.tex_x, L::zero())));
     // The reference computes 1 / w' of the occluder from its depth B; the kernels gather the same
     // bits precomputed once per pixel (AoJob::eye_inv_w), saving a division per sample.
-    const F occluder_inv_w = L::gather(j.eye_inv_w, index, valid, L::set1(1.0f));
+    q.occluder_inv_w = L::gather(j.eye_inv_w, index, valid, L::set1(1.0f));
+    return true;
+}
 
-    const F one = L::set1(1.0f);
-    const F ox = L::sub(L::mul(L::add(tex_x, half), L::set1(j.two_over_width)), one);
-    const F oy = L::sub(L::mul(L::add(tex_y, half), L::set1(j.two_over_height)), one);
-    const V3 o = {L::mul(L::mul(ox, L::set1(j.inv_p00)), occluder_inv_w),
-                  L::mul(L::mul(oy, L::set1(j.inv_p11)), occluder_inv_w), L::neg(occluder_inv_w)};
+// Steps 4 and 5: the depth test and the occluder's distance-weighted contribution.
+inline void score_sample(const AoJob& j, PixelGroup& g, const SampleProbe& q) {
+    const F one = L::set1(1.0f), half = L::set1(0.5f);
+    const F ox = L::sub(L::mul(L::add(q.tex_x, half), L::set1(j.two_over_width)), one);
+    const F oy = L::sub(L::mul(L::add(q.tex_y, half), L::set1(j.two_over_height)), one);
+    const V3 o = {L::mul(L::mul(ox, L::set1(j.inv_p00)), q.occluder_inv_w),
+                  L::mul(L::mul(oy, L::set1(j.inv_p11)), q.occluder_inv_w),
+                  L::neg(q.occluder_inv_w)};
     const V3 d = sub3(o, g.p);
-    M occluded = L::ge(o.z, L::add(s.z, L::set1(j.bias_eye)));
+    M occluded = L::ge(o.z, L::add(q.s.z, L::set1(j.bias_eye)));
     if (j.hemisphere) occluded = L::mand(occluded, L::gt(dot3(d, g.n), L::set1(j.bias_eye)));
-    occluded = L::mand(valid, occluded);
+    occluded = L::mand(q.valid, occluded);
     if (!L::any(occluded)) return; // adding 0 to every lane: skip the square root
     const F distance = L::sqrt(dot3(d, d));
     const F weight = occlusion_falloff(j, distance);
@@ -156,8 +173,13 @@ void ao_rows(const AoJob& j, int y0, int y1) {
                 g[groups] = begin_group(j, x + groups * L::kWidth, y, ndc_y_inv_p11);
                 if (L::any(g[groups].foreground)) active[n_active++] = groups;
             }
-            for (int i = 0; i < j.samples; ++i)
-                for (int a = 0; a < n_active; ++a) add_sample(j, g[active[a]], i);
+            for (int i = 0; i < j.samples; ++i) {
+                SampleProbe q[kGroups];
+                bool live[kGroups];
+                for (int a = 0; a < n_active; ++a) live[a] = probe_sample(j, g[active[a]], i, q[a]);
+                for (int a = 0; a < n_active; ++a)
+                    if (live[a]) score_sample(j, g[active[a]], q[a]);
+            }
             for (int k = 0; k < groups; ++k) {
                 const F ao = L::sub(one, L::div(g[k].occlusion, samples));
                 L::store(out + x + k * L::kWidth, L::select(g[k].foreground, ao, one));

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "ssao/ao/pipeline.h"
@@ -259,6 +261,65 @@ TEST_CASE("ssao: blurs keep a constant image constant, the depth blur respects d
             else
                 CHECK(mixed > 0); // the plain box does mix: the test can tell them apart
         }
+}
+
+uint32_t float_bits(float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+TEST_CASE("ssao: the banded box blur gives the bits of the plain two-pass definition", "[ssao]") {
+    // The blur runs both passes band by band with halo rows; this checks it against the definition
+    // (clamp to edge, taps summed left to right, divided by the tap count) on heights that leave a
+    // partial band, are smaller than a band, or smaller than the footprint.
+    for (auto [w, h] : {std::pair{37, 101}, std::pair{19, 5}, std::pair{70, 2}}) {
+        Camera cam;
+        cam.eye = {0, 0, 3};
+        cam.target = {0, 0, 0};
+        cam.width = w;
+        cam.height = h;
+        const Rendered r =
+            render(quad({-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}), cam);
+        FloatPlane ao(w, h);
+        uint32_t state = 12345u;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                state = state * 1664525u + 1013904223u;
+                ao.at(x, y) = float(state >> 8) * (1.0f / 16777216.0f);
+            }
+        for (int size : {1, 2, 4, 5, 9}) {
+            const int lo = -(size / 2), hi = lo + size - 1;
+            const auto clamp = [](int v, int n) { return v < 0 ? 0 : v >= n ? n - 1 : v; };
+            FloatPlane tmp(w, h), expected(w, h);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    float sum = 0.0f;
+                    for (int o = lo; o <= hi; ++o) sum = sum + ao.at(clamp(x + o, w), y);
+                    tmp.at(x, y) = sum / float(size);
+                }
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    float sum = 0.0f;
+                    for (int o = lo; o <= hi; ++o) sum = sum + tmp.at(x, clamp(y + o, h));
+                    expected.at(x, y) = sum / float(size);
+                }
+            SsaoParams p = params_with(0.3f);
+            p.blur = BlurMode::box;
+            p.blur_size = size;
+            for (KernelPath k : supported_paths())
+                for (int threads : {1, 3}) {
+                    const FloatPlane out = blur_ao(ao, r.g, r.proj, p, k, threads);
+                    size_t differ = 0;
+                    for (int y = 0; y < h; ++y)
+                        for (int x = 0; x < w; ++x)
+                            differ += float_bits(out.at(x, y)) != float_bits(expected.at(x, y));
+                    INFO(w << "x" << h << " size " << size << " " << to_string(k) << " " << threads
+                           << " threads");
+                    CHECK(differ == 0);
+                }
+        }
+    }
 }
 
 TEST_CASE("ssao: parameters are validated with clear errors", "[ssao]") {

@@ -40,8 +40,11 @@ struct AoJob {
 };
 
 struct BlurJob {
-    const float* in;    // AO input
-    float* out;         // AO output
+    // AO input and output. They may hold a band of rows only: image row y of `in` is at
+    // in + (y - in_row0) stride, of `out` at out + (y - out_row0) stride.
+    const float* in;
+    float* out;
+    int in_row0, out_row0;
     const float* depth; // eye distance -z (+inf for background), same stride
     size_t stride;
     int width, height;

@@ -13,6 +13,8 @@ namespace ssao {
 
 namespace {
 constexpr int kRowGrain = 4;
+// Rows per band of the blur: its slab (band + halo rows) and its input rows stay in L2.
+constexpr int kBlurBand = 32;
 
 struct Kernels {
     detail::AoRowsFn ao;
@@ -228,11 +230,7 @@ void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
             }
         });
     }
-    FloatPlane& tmp = ws.blur_tmp;
-    tmp.resize(W, H);
-    detail::BlurJob j;
-    j.in = ao.data();
-    j.out = tmp.data();
+    detail::BlurJob j{};
     j.depth = eye_distance.data();
     j.stride = ao.stride();
     j.width = W;
@@ -241,10 +239,31 @@ void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
     j.hi = hi;
     j.depth_aware = depth_aware;
     j.tolerance = params.blur_depth_tolerance;
-    parallel_chunks(threads, H, kRowGrain * 4, [&](int y0, int y1) { k.blur_h(j, y0, y1); });
-    j.in = tmp.data();
-    j.out = out.data();
-    parallel_chunks(threads, H, kRowGrain * 4, [&](int y0, int y1) { k.blur_v(j, y0, y1); });
+    // Both passes band by band: the horizontal pass writes the rows a band's vertical pass reads
+    // (the band plus hi - lo halo rows) into the band's own slab of `tmp`, where the vertical pass
+    // finds them still in cache; the whole-image intermediate never goes through memory. Halo rows
+    // are blurred twice, by both neighbours, with the same bits.
+    const int halo = hi - lo, bands = (H + kBlurBand - 1) / kBlurBand;
+    FloatPlane& tmp = ws.blur_tmp;
+    tmp.resize(W, bands * (kBlurBand + halo));
+    parallel_chunks(threads, bands, 1, [&](int b0, int b1) {
+        for (int b = b0; b < b1; ++b) {
+            const int y0 = b * kBlurBand, y1 = std::min(H, y0 + kBlurBand);
+            const int r0 = std::max(0, y0 + lo), r1 = std::min(H, y1 + hi);
+            detail::BlurJob h = j;
+            h.in = ao.data();
+            h.in_row0 = 0;
+            h.out = tmp.row(b * (kBlurBand + halo));
+            h.out_row0 = r0;
+            k.blur_h(h, r0, r1);
+            detail::BlurJob v = j;
+            v.in = h.out;
+            v.in_row0 = r0;
+            v.out = out.data();
+            v.out_row0 = 0;
+            k.blur_v(v, y0, y1);
+        }
+    });
 }
 
 } // namespace ssao

@@ -138,9 +138,9 @@ inline float tap_weight(const BlurJob& j, float centre, float tap) {
 void blur_h_scalar(const BlurJob& j, int y0, int y1) {
     const float box_taps = float(j.hi - j.lo + 1);
     for (int y = y0; y < y1; ++y) {
-        const float* in = j.in + size_t(y) * j.stride;
+        const float* in = j.in + size_t(y - j.in_row0) * j.stride;
         const float* dz = j.depth + size_t(y) * j.stride;
-        float* out = j.out + size_t(y) * j.stride;
+        float* out = j.out + size_t(y - j.out_row0) * j.stride;
         for (int x = 0; x < j.width; ++x) {
             if (j.depth_aware && !(dz[x] < INFINITY)) {
                 out[x] = in[x];
@@ -164,18 +164,17 @@ void blur_v_scalar(const BlurJob& j, int y0, int y1) {
     const float box_taps = float(j.hi - j.lo + 1);
     for (int y = y0; y < y1; ++y) {
         const float* dz = j.depth + size_t(y) * j.stride;
-        float* out = j.out + size_t(y) * j.stride;
+        float* out = j.out + size_t(y - j.out_row0) * j.stride;
         for (int x = 0; x < j.width; ++x) {
             if (j.depth_aware && !(dz[x] < INFINITY)) {
-                out[x] = j.in[size_t(y) * j.stride + size_t(x)];
+                out[x] = j.in[size_t(y - j.in_row0) * j.stride + size_t(x)];
                 continue;
             }
             float sum = 0.0f, weight = 0.0f;
             for (int o = j.lo; o <= j.hi; ++o) {
                 const int yt = y + o < 0 ? 0 : y + o >= j.height ? j.height - 1 : y + o;
-                const size_t at = size_t(yt) * j.stride + size_t(x);
-                const float w = tap_weight(j, dz[x], j.depth[at]);
-                sum = sum + w * j.in[at];
+                const float w = tap_weight(j, dz[x], j.depth[size_t(yt) * j.stride + size_t(x)]);
+                sum = sum + w * j.in[size_t(yt - j.in_row0) * j.stride + size_t(x)];
                 weight = weight + w;
             }
             out[x] = sum / (j.depth_aware ? weight : box_taps);

@@ -218,9 +218,9 @@ template <bool kDepthAware> struct Blur {
     static void rows_h(const BlurJob& j, int y0, int y1) {
         alignas(64) float tv[L::kWidth], td[L::kWidth];
         for (int y = y0; y < y1; ++y) {
-            const float* in = j.in + size_t(y) * j.stride;
+            const float* in = j.in + size_t(y - j.in_row0) * j.stride;
             const float* dz = j.depth + size_t(y) * j.stride;
-            float* out = j.out + size_t(y) * j.stride;
+            float* out = j.out + size_t(y - j.out_row0) * j.stride;
             for (int x = 0; x < j.width; x += L::kWidth) {
                 const bool interior = x + j.lo >= 0 && x + L::kWidth - 1 + j.hi < j.width;
                 const F centre = kDepthAware ? L::load(dz + x) : L::zero();
@@ -255,8 +255,8 @@ template <bool kDepthAware> struct Blur {
     static void rows_v(const BlurJob& j, int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
             const float* dz = j.depth + size_t(y) * j.stride;
-            const float* in = j.in + size_t(y) * j.stride;
-            float* out = j.out + size_t(y) * j.stride;
+            const float* in = j.in + size_t(y - j.in_row0) * j.stride;
+            float* out = j.out + size_t(y - j.out_row0) * j.stride;
             for (int x = 0; x < j.width; x += L::kWidth) {
                 const F centre = kDepthAware ? L::load(dz + x) : L::zero();
                 if (all_background(centre)) {
@@ -266,9 +266,10 @@ template <bool kDepthAware> struct Blur {
                 F sum = L::zero(), weight = L::zero();
                 for (int o = j.lo; o <= j.hi; ++o) {
                     const int yt = y + o < 0 ? 0 : y + o >= j.height ? j.height - 1 : y + o;
-                    const size_t at = size_t(yt) * j.stride + size_t(x);
-                    add_tap(j, centre, L::load(j.in + at),
-                            kDepthAware ? L::load(j.depth + at) : L::zero(), sum, weight);
+                    const float* tap_in = j.in + size_t(yt - j.in_row0) * j.stride + size_t(x);
+                    const float* tap_dz = j.depth + size_t(yt) * j.stride + size_t(x);
+                    add_tap(j, centre, L::load(tap_in), kDepthAware ? L::load(tap_dz) : L::zero(),
+                            sum, weight);
                 }
                 L::store(out + x, finish(j, sum, weight, centre, L::load(in + x)));
             }

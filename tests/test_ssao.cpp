@@ -288,7 +288,7 @@ TEST_CASE("ssao: the banded box blur gives the bits of the plain two-pass defini
                 state = state * 1664525u + 1013904223u;
                 ao.at(x, y) = float(state >> 8) * (1.0f / 16777216.0f);
             }
-        for (int size : {1, 2, 4, 5, 9}) {
+        for (int size : {1, 2, 4, 5, 9, 40}) {
             const int lo = -(size / 2), hi = lo + size - 1;
             const auto clamp = [](int v, int n) { return v < 0 ? 0 : v >= n ? n - 1 : v; };
             FloatPlane tmp(w, h), expected(w, h);

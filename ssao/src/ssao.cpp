@@ -13,7 +13,7 @@ namespace ssao {
 
 namespace {
 constexpr int kRowGrain = 4;
-// Rows per band of the blur: its slab (band + halo rows) and its input rows stay in L2.
+// Rows per band of the blur (at least): its slab (band + halo rows) and its input rows stay in L2.
 constexpr int kBlurBand = 32;
 
 struct Kernels {
@@ -243,17 +243,19 @@ void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
     // (the band plus hi - lo halo rows) into the band's own slab of `tmp`, where the vertical pass
     // finds them still in cache; the whole-image intermediate never goes through memory. Halo rows
     // are blurred twice, by both neighbours, with the same bits.
-    const int halo = hi - lo, bands = (H + kBlurBand - 1) / kBlurBand;
+    // Wide footprints get taller bands, so that halo rows add at most half to the horizontal pass.
+    const int halo = hi - lo, band = std::max(kBlurBand, 2 * halo);
+    const int bands = (H + band - 1) / band;
     FloatPlane& tmp = ws.blur_tmp;
-    tmp.resize(W, bands * (kBlurBand + halo));
+    tmp.resize(W, bands * (band + halo));
     parallel_chunks(threads, bands, 1, [&](int b0, int b1) {
         for (int b = b0; b < b1; ++b) {
-            const int y0 = b * kBlurBand, y1 = std::min(H, y0 + kBlurBand);
+            const int y0 = b * band, y1 = std::min(H, y0 + band);
             const int r0 = std::max(0, y0 + lo), r1 = std::min(H, y1 + hi);
             detail::BlurJob h = j;
             h.in = ao.data();
             h.in_row0 = 0;
-            h.out = tmp.row(b * (kBlurBand + halo));
+            h.out = tmp.row(b * (band + halo));
             h.out_row0 = r0;
             k.blur_h(h, r0, r1);
             detail::BlurJob v = j;

@@ -95,7 +95,7 @@ inline PixelGroup begin_group(const AoJob& j, int x0, int y, float ndc_y_inv_p11
 // gather) of every interleaved group before it waits on any gather: the division-to-gather chain
 // of one group then overlaps those of the others instead of relying on the reorder window.
 struct SampleProbe {
-    V3 s;           // the sample's eye position; its depth A is s.z
+    F sample_depth; // A: the eye z of the sample
     F tex_x, tex_y; // the texel it projects to
     F occluder_inv_w;
     M valid; // in front of the eye and on screen, for a foreground pixel
@@ -114,14 +114,15 @@ inline bool probe_sample(const AoJob& j, const PixelGroup& g, int i, SampleProbe
         dir = sub3(V3{kx, ky, kz}, scale3(g.rvec, d2));
     }
     const F radius = L::set1(j.radius);
-    q.s = {L::add(g.p.x, L::mul(dir.x, radius)), L::add(g.p.y, L::mul(dir.y, radius)),
-           L::add(g.p.z, L::mul(dir.z, radius))};
+    const V3 s = {L::add(g.p.x, L::mul(dir.x, radius)), L::add(g.p.y, L::mul(dir.y, radius)),
+                  L::add(g.p.z, L::mul(dir.z, radius))};
+    q.sample_depth = s.z;
 
-    const F clip_w = L::neg(q.s.z);
+    const F clip_w = L::neg(s.z);
     M valid = L::mand(g.foreground, L::gt(clip_w, L::zero()));
     const F inv_clip_w = L::div(L::set1(1.0f), clip_w);
-    const F sx = L::mul(L::mul(L::set1(j.p00), q.s.x), inv_clip_w);
-    const F sy = L::mul(L::mul(L::set1(j.p11), q.s.y), inv_clip_w);
+    const F sx = L::mul(L::mul(L::set1(j.p00), s.x), inv_clip_w);
+    const F sy = L::mul(L::mul(L::set1(j.p11), s.y), inv_clip_w);
     const F half = L::set1(0.5f);
     const F w = L::set1(float(j.width)), h = L::set1(float(j.height));
     q.tex_x = L::floor(L::mul(L::add(L::mul(sx, half), half), w));
@@ -148,7 +149,7 @@ inline void score_sample(const AoJob& j, PixelGroup& g, const SampleProbe& q) {
                   L::mul(L::mul(oy, L::set1(j.inv_p11)), q.occluder_inv_w),
                   L::neg(q.occluder_inv_w)};
     const V3 d = sub3(o, g.p);
-    M occluded = L::ge(o.z, L::add(q.s.z, L::set1(j.bias_eye)));
+    M occluded = L::ge(o.z, L::add(q.sample_depth, L::set1(j.bias_eye)));
     if (j.hemisphere) occluded = L::mand(occluded, L::gt(dot3(d, g.n), L::set1(j.bias_eye)));
     occluded = L::mand(q.valid, occluded);
     if (!L::any(occluded)) return; // adding 0 to every lane: skip the square root

@@ -39,6 +39,7 @@ if(SSAO_SANITIZE)
 endif()
 install(TARGETS ssao_build_flags EXPORT ssaoTargets)
 
+add_subdirectory(core)
 add_subdirectory(scenes)
 add_subdirectory(raster)
 add_subdirectory(ssao)
@@ -58,7 +59,7 @@ if(SSAO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Exported CMake package: find_package(ssao) gives ssao::scenes, ssao::raster, ssao::ssao.
+# Exported CMake package: find_package(ssao) gives ssao::core, ssao::scenes, ssao::raster, ssao::ssao.
 install(EXPORT ssaoTargets NAMESPACE ssao:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ssao)
 configure_package_config_file(cmake/ssaoConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ssaoConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ssao)

@@ -224,11 +224,11 @@ int race(int argc, char** argv) {
         Worker w(argv[0], wargs, p.lp_threads, p.pin);
         if (p.pin) pin_to_cpu0();
         Series ours, gl;
-        KernelPath path = KernelPath::automatic;
+        SimdPath path = SimdPath::automatic;
         Frame f; // reused: llvmpipe keeps its framebuffer between frames too
         SsaoWorkspace workspace;
         for (int r = -2; r < o.runs; ++r) {
-            render_frame(s.scene.mesh, s.camera, s.params, KernelPath::automatic, p.ours_threads, f,
+            render_frame(s.scene.mesh, s.camera, s.params, SimdPath::automatic, p.ours_threads, f,
                          workspace);
             const glsl::GlTimings t = w.run();
             path = f.path;

@@ -15,15 +15,15 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     for (int i = 2; i < argc; ++i) names.push_back(argv[i]);
     if (names.empty()) names = {"sponza", "ogre"};
-    std::vector<KernelPath> paths;
-    for (KernelPath k : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
-        if (kernel_path_supported(k)) paths.push_back(k);
+    std::vector<SimdPath> paths;
+    for (SimdPath k : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
+        if (simd_path_supported(k)) paths.push_back(k);
 
     std::printf(
         "ns per pixel per sample (all pixels of the frame, background included), median of %d\n\n",
         repeats);
     std::printf("| mesh | size | N |");
-    for (KernelPath k : paths) std::printf(" %s 1T | %s 2T |", to_string(k), to_string(k));
+    for (SimdPath k : paths) std::printf(" %s 1T | %s 2T |", to_string(k), to_string(k));
     std::printf(" sse/scalar 1T | best 2T/1T |\n|---|---|---|");
     for (size_t i = 0; i < paths.size(); ++i) std::printf("---|---|");
     std::printf("---|---|\n");
@@ -69,12 +69,12 @@ int main(int argc, char** argv) {
             // Blur, once per size: box and depth-aware, each path, 1 and 2 threads.
             SsaoParams p;
             p.radius = default_radius(s.mesh);
-            const FloatPlane ao = compute_ao(g, proj, p, KernelPath::automatic, 2);
+            const FloatPlane ao = compute_ao(g, proj, p, SimdPath::automatic, 2);
             for (BlurMode b : {BlurMode::box, BlurMode::depth}) {
                 p.blur = b;
                 std::string row = "| " + name + " | " + std::to_string(w) + "x" +
                                   std::to_string(h) + " | " + to_string(b) + " |";
-                for (KernelPath k : paths)
+                for (SimdPath k : paths)
                     for (int threads : {1, 2}) {
                         std::vector<double> v;
                         FloatPlane out;
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
         }
     }
     std::printf("\nblur ms (median of %d)\n\n| mesh | size | blur |", repeats);
-    for (KernelPath k : paths) std::printf(" %s 1T | %s 2T |", to_string(k), to_string(k));
+    for (SimdPath k : paths) std::printf(" %s 1T | %s 2T |", to_string(k), to_string(k));
     std::printf("\n|---|---|---|");
     for (size_t i = 0; i < paths.size(); ++i) std::printf("---|---|");
     std::printf("\n");

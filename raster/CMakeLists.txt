@@ -1,6 +1,4 @@
 add_library(ssao_raster
-  src/image.cpp
-  src/parallel.cpp
   src/rasterizer.cpp
   src/band_avx2.cpp
   src/band_avx512.cpp)

@@ -1,7 +1,6 @@
 add_library(ssao_scenes
   src/mesh.cpp
   src/camera.cpp
-  src/trig.cpp
   src/text_io.cpp
   src/parsed_mesh.cpp
   src/parse_obj.cpp
@@ -20,7 +19,7 @@ add_library(ssao::scenes ALIAS ssao_scenes)
 set_target_properties(ssao_scenes PROPERTIES EXPORT_NAME scenes)
 target_include_directories(ssao_scenes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ssao_scenes PUBLIC glm::glm PRIVATE OpenMeshCore ssao_build_flags)
+target_link_libraries(ssao_scenes PUBLIC ssao::core glm::glm PRIVATE OpenMeshCore ssao_build_flags)
 install(TARGETS ssao_scenes EXPORT ssaoTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES data/default.scene DESTINATION ${CMAKE_INSTALL_DATADIR}/ssao)

@@ -539,12 +539,12 @@ TEST_CASE("API: rasterize, make_projection, compute_ao and blur_ao refuse bad in
     // compute_ao / blur_ao: empty or inconsistent G-buffers, and parameters validate() refuses.
     const Projection proj = make_projection(P);
     SsaoParams p;
-    CHECK_THROWS_AS(compute_ao(GBuffer(), proj, p, KernelPath::scalar, 1), Error);
+    CHECK_THROWS_AS(compute_ao(GBuffer(), proj, p, SimdPath::scalar, 1), Error);
     GBuffer mismatched = rasterize(m, I, I, rp);
     mismatched.nx = FloatPlane(4, 4);
-    CHECK_THROWS_WITH(compute_ao(mismatched, proj, p, KernelPath::scalar, 1), Contains("normal"));
+    CHECK_THROWS_WITH(compute_ao(mismatched, proj, p, SimdPath::scalar, 1), Contains("normal"));
     const GBuffer good = rasterize(m, I, I, rp);
-    CHECK_THROWS_WITH(blur_ao(FloatPlane(3, 3), good, proj, p, KernelPath::scalar, 1), Contains("sizes"));
+    CHECK_THROWS_WITH(blur_ao(FloatPlane(3, 3), good, proj, p, SimdPath::scalar, 1), Contains("sizes"));
     for (int k = 0; k < 5; ++k) {
         SsaoParams bad;
         if (k == 0) bad.bias = 1.0f;
@@ -553,8 +553,8 @@ TEST_CASE("API: rasterize, make_projection, compute_ao and blur_ao refuse bad in
         if (k == 3) bad.radius = 1e31f;
         if (k == 4) bad.blur = BlurMode(7);
         INFO("case " << k);
-        CHECK_THROWS_AS(compute_ao(good, proj, bad, KernelPath::scalar, 1), Error);
-        CHECK_THROWS_AS(blur_ao(FloatPlane(8, 8), good, proj, bad, KernelPath::scalar, 1), Error);
+        CHECK_THROWS_AS(compute_ao(good, proj, bad, SimdPath::scalar, 1), Error);
+        CHECK_THROWS_AS(blur_ao(FloatPlane(8, 8), good, proj, bad, SimdPath::scalar, 1), Error);
     }
 
     // render_frame names the bad camera field.

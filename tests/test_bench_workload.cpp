@@ -10,20 +10,20 @@
 #include <vector>
 
 #include "../tool/bench_workload.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 
 using namespace ssao;
 
 namespace {
 
-std::vector<KernelPath> supported_paths() {
-    std::vector<KernelPath> v;
-    for (KernelPath p : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
-        if (kernel_path_supported(p)) v.push_back(p);
+std::vector<SimdPath> supported_paths() {
+    std::vector<SimdPath> v;
+    for (SimdPath p : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
+        if (simd_path_supported(p)) v.push_back(p);
     return v;
 }
 
-FrameHashes render_item(const workload::Workload& w, const workload::Item& item, KernelPath path,
+FrameHashes render_item(const workload::Workload& w, const workload::Item& item, SimdPath path,
                         int threads) {
     const workload::BenchScene& s = w.scenes[item.scene];
     return hash_frame(render_frame(s.mesh, s.camera, item.params, path, threads));
@@ -79,9 +79,9 @@ TEST_CASE("bench workload: the light preset renders the same hashes for 1 and 2 
         if (item.preset != workload::Preset::light) continue;
         const FrameHashes ref = [&] {
             RasterIsa isa("sse4.1");
-            return render_item(w, item, KernelPath::scalar, 1);
+            return render_item(w, item, SimdPath::scalar, 1);
         }();
-        for (KernelPath path : supported_paths())
+        for (SimdPath path : supported_paths())
             for (int threads : {1, 2}) {
                 INFO(item.name << ", SSAO " << to_string(path) << ", " << threads << " threads");
                 CHECK(render_item(w, item, path, threads) == ref);
@@ -91,7 +91,7 @@ TEST_CASE("bench workload: the light preset renders the same hashes for 1 and 2 
             for (int threads : {1, 2}) {
                 RasterIsa isa(raster);
                 INFO(item.name << ", raster " << raster << ", " << threads << " threads");
-                CHECK(render_item(w, item, KernelPath::automatic, threads) == ref);
+                CHECK(render_item(w, item, SimdPath::automatic, threads) == ref);
             }
         CHECK(ref.ao != ref.ao_raw); // the blur ran
     }
@@ -100,7 +100,7 @@ TEST_CASE("bench workload: the light preset renders the same hashes for 1 and 2 
 TEST_CASE("bench workload: validation fails on a wrong expected hash", "[bench]") {
     workload::Workload w = workload::standard_workload(96, 54);
     const workload::Item& item = w.items[0];
-    const FrameHashes good = render_item(w, item, KernelPath::automatic, 2);
+    const FrameHashes good = render_item(w, item, SimdPath::automatic, 2);
 
     // No table entry: invalid, never silently accepted.
     std::vector<std::string> p = workload::check_frame(w, item.name, good);
@@ -136,7 +136,7 @@ TEST_CASE("bench workload: the expected hashes are current", "[bench]") {
     for (const workload::Item& item : w.items) {
         INFO(item.name << " (" << w.version << ")");
         const std::vector<std::string> p = workload::check_frame(
-            w, item.name, render_item(w, item, KernelPath::automatic, threads));
+            w, item.name, render_item(w, item, SimdPath::automatic, threads));
         for (const std::string& line : p) UNSCOPED_INFO(line);
         CHECK(p.empty());
     }

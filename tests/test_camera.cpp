@@ -11,6 +11,7 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "ssao/core/det_math.h"
 #include "ssao/scenes/camera.h"
 #include "ssao/scenes/scene.h"
 #include "test_support.h"

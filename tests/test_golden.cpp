@@ -135,8 +135,8 @@ TEST_CASE("golden compare: the in-memory API renders the same bits twice", "[gol
     s.camera.height = 54;
     SsaoParams p;
     p.radius = 1.0f;
-    const Frame f1 = render_frame(s.mesh, s.camera, p, KernelPath::automatic, 3);
-    Frame f2 = render_frame(s.mesh, s.camera, p, KernelPath::scalar, 1);
+    const Frame f1 = render_frame(s.mesh, s.camera, p, SimdPath::automatic, 3);
+    Frame f2 = render_frame(s.mesh, s.camera, p, SimdPath::scalar, 1);
     CHECK(compare_images(f1.gbuffer.depth, f2.gbuffer.depth).equal());
     CHECK(compare_images(f1.gbuffer.prim_id, f2.gbuffer.prim_id).equal());
     CHECK(compare_images(f1.ao_raw, f2.ao_raw).equal());

@@ -264,8 +264,8 @@ TEST_CASE("reference: the default preset stays close to both references", "[refe
     REQUIRE(preset.samples == 8);
     REQUIRE(preset.blur == BlurMode::box);
     preset.radius = default_radius(s.mesh);
-    const FloatPlane raw = compute_ao(g, proj, preset, KernelPath::automatic, 2);
-    const FloatPlane ours = blur_ao(raw, g, proj, preset, KernelPath::automatic, 2);
+    const FloatPlane raw = compute_ao(g, proj, preset, SimdPath::automatic, 2);
+    const FloatPlane ours = blur_ao(raw, g, proj, preset, SimdPath::automatic, 2);
 
     SsaoParams conv_params = preset;
     conv_params.seed = 101; // independent of the tested kernel

@@ -40,10 +40,10 @@ Mesh quad(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
     return m;
 }
 
-std::vector<KernelPath> supported_paths() {
-    std::vector<KernelPath> paths;
-    for (KernelPath k : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
-        if (kernel_path_supported(k)) paths.push_back(k);
+std::vector<SimdPath> supported_paths() {
+    std::vector<SimdPath> paths;
+    for (SimdPath k : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
+        if (simd_path_supported(k)) paths.push_back(k);
     return paths;
 }
 
@@ -93,7 +93,7 @@ TEST_CASE("ssao: a plane facing the camera is unoccluded", "[ssao]") {
     cam.width = 96;
     cam.height = 64;
     const Rendered r = render(quad({-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}), cam);
-    for (KernelPath k : supported_paths()) {
+    for (SimdPath k : supported_paths()) {
         const FloatPlane ao = compute_ao(r.g, r.proj, params_with(0.3f), k, 2);
         for (int y = 0; y < cam.height; ++y)
             for (int x = 0; x < cam.width; ++x) REQUIRE(ao.at(x, y) == 1.0f);
@@ -114,7 +114,7 @@ TEST_CASE("ssao: planes at grazing angles do not occlude themselves", "[ssao]") 
         cam.width = 128;
         cam.height = 96;
         const Rendered r = render(quad(-u - v, u - v, u + v, -u + v), cam);
-        const FloatPlane ao = compute_ao(r.g, r.proj, params_with(0.3f), KernelPath::automatic, 2);
+        const FloatPlane ao = compute_ao(r.g, r.proj, params_with(0.3f), SimdPath::automatic, 2);
         double sum = 0, lo = 1;
         size_t n = 0;
         for (int y = 0; y < cam.height; ++y)
@@ -146,7 +146,7 @@ TEST_CASE("ssao: an inside corner darkens toward the crease and not beyond the r
     cam.height = 120;
     const float R = 0.5f;
     const Rendered r = render(m, cam);
-    const FloatPlane ao = compute_ao(r.g, r.proj, params_with(R, 32), KernelPath::automatic, 2);
+    const FloatPlane ao = compute_ao(r.g, r.proj, params_with(R, 32), SimdPath::automatic, 2);
     // Distance of each pixel's surface point from the other plane = its distance from the crease.
     std::vector<double> bin_sum(6, 0), bin_n(6, 0);
     size_t beyond = 0, beyond_dark = 0;
@@ -197,7 +197,7 @@ TEST_CASE("ssao: no halo on a distant wall behind a sphere, plane borders are no
     cam.height = 96;
     const float R = 0.5f;
     const Rendered r = render(m, cam);
-    const FloatPlane ao = compute_ao(r.g, r.proj, params_with(R, 32), KernelPath::automatic, 2);
+    const FloatPlane ao = compute_ao(r.g, r.proj, params_with(R, 32), SimdPath::automatic, 2);
     size_t wall = 0, dark_wall = 0;
     for (int y = 0; y < cam.height; ++y)
         for (int x = 0; x < cam.width; ++x)
@@ -213,7 +213,7 @@ TEST_CASE("ssao: no halo on a distant wall behind a sphere, plane borders are no
     // interior (off-screen samples count as unoccluded).
     const Rendered t =
         render(quad({-20, -1, -20}, {20, -1, -20}, {20, -1, 20}, {-20, -1, 20}), cam);
-    const FloatPlane tao = compute_ao(t.g, t.proj, params_with(R, 32), KernelPath::automatic, 2);
+    const FloatPlane tao = compute_ao(t.g, t.proj, params_with(R, 32), SimdPath::automatic, 2);
     double border = 0, interior = 0;
     size_t nb = 0, ni = 0;
     for (int y = 0; y < cam.height; ++y)
@@ -242,7 +242,7 @@ TEST_CASE("ssao: blurs keep a constant image constant, the depth blur respects d
     for (int y = 0; y < cam.height; ++y)
         for (int x = 0; x < cam.width; ++x)
             step.at(x, y) = r.g.prim_id.at(x, y) < 2 ? 0.25f : 0.75f;
-    for (KernelPath k : supported_paths())
+    for (SimdPath k : supported_paths())
         for (BlurMode b : {BlurMode::box, BlurMode::depth}) {
             SsaoParams p = params_with(0.3f);
             p.blur = b;
@@ -307,7 +307,7 @@ TEST_CASE("ssao: the banded box blur gives the bits of the plain two-pass defini
             SsaoParams p = params_with(0.3f);
             p.blur = BlurMode::box;
             p.blur_size = size;
-            for (KernelPath k : supported_paths())
+            for (SimdPath k : supported_paths())
                 for (int threads : {1, 3}) {
                     const FloatPlane out = blur_ao(ao, r.g, r.proj, p, k, threads);
                     size_t differ = 0;
@@ -342,16 +342,16 @@ TEST_CASE("ssao: parameters are validated with clear errors", "[ssao]") {
     p.falloff_power = 9;
     CHECK_THROWS_WITH(validate(p), Catch::Contains("falloff_power"));
     CHECK_THROWS_WITH(parse_blur_mode("gauss"), Catch::Contains("gauss"));
-    CHECK_THROWS_WITH(parse_kernel_path("neon"), Catch::Contains("neon"));
-    CHECK(parse_kernel_path("avx2") == KernelPath::avx2);
+    CHECK_THROWS_WITH(parse_simd_path("neon"), Catch::Contains("neon"));
+    CHECK(parse_simd_path("avx2") == SimdPath::avx2);
     CHECK_NOTHROW(validate(SsaoParams()));
 }
 
 TEST_CASE("ssao: every SIMD path and thread count gives the scalar bits on every shared mesh",
           "[ssao][shared]") {
-    const std::vector<KernelPath> paths = supported_paths();
+    const std::vector<SimdPath> paths = supported_paths();
     std::printf("ssao paths compared:");
-    for (KernelPath k : paths) std::printf(" %s", to_string(k));
+    for (SimdPath k : paths) std::printf(" %s", to_string(k));
     std::printf("\n");
     for (const char* view : {"sponza.view", "bun_zipper.view", "CornellBox-Original.view",
                              "ogre.view", "teapot.view"}) {
@@ -364,18 +364,18 @@ TEST_CASE("ssao: every SIMD path and thread count gives the scalar bits on every
                 SsaoParams p = params_with(default_radius(s.mesh), 12);
                 p.hemisphere = hemisphere;
                 p.falloff_power = hemisphere ? 1 : 2;
-                const FloatPlane ref = compute_ao(r.g, r.proj, p, KernelPath::scalar, 1);
+                const FloatPlane ref = compute_ao(r.g, r.proj, p, SimdPath::scalar, 1);
                 SsaoParams pb = p;
                 pb.blur = BlurMode::depth;
-                const FloatPlane ref_depth = blur_ao(ref, r.g, r.proj, pb, KernelPath::scalar, 1);
+                const FloatPlane ref_depth = blur_ao(ref, r.g, r.proj, pb, SimdPath::scalar, 1);
                 pb.blur = BlurMode::box;
-                const FloatPlane ref_box = blur_ao(ref, r.g, r.proj, pb, KernelPath::scalar, 1);
+                const FloatPlane ref_box = blur_ao(ref, r.g, r.proj, pb, SimdPath::scalar, 1);
                 const uint64_t h = hash_plane(ref), hd = hash_plane(ref_depth),
                                hb = hash_plane(ref_box);
-                for (KernelPath k : paths)
+                for (SimdPath k : paths)
                     for (int threads : {1, 2, 3, 8}) {
-                        if (k == KernelPath::scalar && threads == 1) continue;
-                        if (size == 0 && threads != 2 && k != KernelPath::sse)
+                        if (k == SimdPath::scalar && threads == 1) continue;
+                        if (size == 0 && threads != 2 && k != SimdPath::sse41)
                             continue; // keep it quick
                         INFO(view << " " << s.camera.width << "x" << s.camera.height << " "
                                   << to_string(k) << " threads " << threads << " hemisphere "

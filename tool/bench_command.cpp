@@ -21,7 +21,7 @@
 #include "bench_workload.h"
 #include "cli_args.h"
 #include "ssao/ao/pipeline.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 #include "ssao/raster/rasterizer.h"
 
 #ifndef SSAO_VERSION
@@ -61,7 +61,7 @@ constexpr Repeats kFull{2, 21}, kQuick{1, 3};
 
 struct BenchOptions {
     int threads = 0; // multi-thread count; 0 = all cores
-    KernelPath kernel = KernelPath::automatic;
+    SimdPath kernel = SimdPath::automatic;
     bool quick = false, json = false, extended = false, print_hashes = false;
     std::string meshes; // --meshes DIR
 };
@@ -133,7 +133,7 @@ std::string threads_text(int threads) {
 struct Run {
     std::string item; // Item::name
     int threads = 1;
-    KernelPath path = KernelPath::scalar;
+    SimdPath path = SimdPath::scalar;
     std::vector<double> raster, ssao, blur, frame; // timed frames only
     int frames_checked = 0, frames_invalid = 0;
     FrameHashes last;
@@ -179,7 +179,7 @@ class Progress {
     double t0_;
 };
 
-Run run_item(const Workload& w, const Item& item, int threads, KernelPath kernel, Repeats rep,
+Run run_item(const Workload& w, const Item& item, int threads, SimdPath kernel, Repeats rep,
              Progress& progress) {
     const workload::BenchScene& scene = w.scenes[item.scene];
     Run r;
@@ -233,7 +233,7 @@ Run run_item(const Workload& w, const Item& item, int threads, KernelPath kernel
     return r;
 }
 
-Result run_workload(Workload w, int threads_mt, KernelPath kernel, Repeats rep,
+Result run_workload(Workload w, int threads_mt, SimdPath kernel, Repeats rep,
                     Progress& progress) {
     Result res;
     res.w = std::move(w);
@@ -340,10 +340,10 @@ std::string raster_kernel(const Workload& w) {
     return stats.kernel ? stats.kernel : "unknown";
 }
 
-std::vector<KernelPath> supported_paths() {
-    std::vector<KernelPath> v;
-    for (KernelPath p : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
-        if (kernel_path_supported(p)) v.push_back(p);
+std::vector<SimdPath> supported_paths() {
+    std::vector<SimdPath> v;
+    for (SimdPath p : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
+        if (simd_path_supported(p)) v.push_back(p);
     return v;
 }
 
@@ -487,7 +487,7 @@ void print_invalid(std::FILE* out, const std::vector<const Result*>& results) {
 
 // Renders each item at the chosen thread count and kernel, and again serially on the scalar path;
 // refuses to print a table when the two disagree (the determinism guarantee would be broken).
-int print_hashes(const std::vector<Workload>& workloads, int threads, KernelPath kernel) {
+int print_hashes(const std::vector<Workload>& workloads, int threads, SimdPath kernel) {
     int frames = 0;
     for (const Workload& w : workloads) frames += 2 * int(w.items.size());
     Progress progress(frames);
@@ -505,12 +505,12 @@ int print_hashes(const std::vector<Workload>& workloads, int threads, KernelPath
                 hash_frame(render_frame(s.mesh, s.camera, item.params, kernel, threads));
             progress.frame(w.name + " " + item.name + " (scalar, 1 thread)", 2, 2, false, false);
             const FrameHashes b =
-                hash_frame(render_frame(s.mesh, s.camera, item.params, KernelPath::scalar, 1));
+                hash_frame(render_frame(s.mesh, s.camera, item.params, SimdPath::scalar, 1));
             if (a != b) {
                 progress.finish();
                 throw Error("bench --print-hashes: " + item.name + " renders different hashes at " +
                             std::to_string(threads) + " threads / " +
-                            to_string(resolve_kernel_path(kernel)) +
+                            to_string(resolve_simd_path(kernel)) +
                             " and at 1 thread / scalar; no table printed");
             }
             out.push_back(workload::hash_table_line(item.name, a));
@@ -532,7 +532,7 @@ BenchOptions parse(int argc, char** argv) {
         } else if (arg == "--threads")
             o.threads = parse_int(arg, a.value(arg), 1, 1024);
         else if (arg == "--kernel")
-            o.kernel = parse_kernel_path(a.value(arg));
+            o.kernel = parse_simd_path(a.value(arg));
         else if (arg == "--quick")
             o.quick = true;
         else if (arg == "--json")
@@ -559,7 +559,7 @@ void bench_usage() {
         "hashes, and prints a single-thread and a multi-thread score (docs/bench-score.md).\n"
         "Exit status: 0 valid, 4 INVALID (a hash mismatch), 1 error.\n\n"
         "  --threads N        threads of the multi-thread run (default: all %d logical cores)\n"
-        "  --kernel scalar|sse|avx2|avx512|auto   SIMD path (default auto: the widest here)\n"
+        "  --kernel scalar|sse4.1|avx2|avx512|auto   SIMD path (default auto: the widest here)\n"
         "  --quick            %d timed frames per item instead of %d (under 30 s; noisier)\n"
         "  --json             print the full record as one JSON object on stdout\n"
         "  --extended         also run the extended workload %s on ../shared/meshes\n"
@@ -574,7 +574,7 @@ void bench_usage() {
 int bench_command(int argc, char** argv) {
     const BenchOptions o = parse(argc, argv);
     const int threads_mt = o.threads ? o.threads : hardware_threads();
-    const KernelPath path = resolve_kernel_path(o.kernel); // throws if unsupported here
+    const SimdPath path = resolve_simd_path(o.kernel); // throws if unsupported here
     const Repeats rep = o.quick ? kQuick : kFull;
 
     std::vector<Workload> workloads;
@@ -601,7 +601,7 @@ int bench_command(int argc, char** argv) {
         valid = valid && r.valid;
         all.push_back(&r);
     }
-    const std::vector<KernelPath> supported = supported_paths();
+    const std::vector<SimdPath> supported = supported_paths();
     const std::string raster = raster_kernel(results.front().w);
 
     if (o.json) {

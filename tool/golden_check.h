@@ -10,7 +10,7 @@
 #include <limits>
 #include <string>
 
-#include "ssao/raster/image.h"
+#include "ssao/core/plane.h"
 
 namespace ssao::golden {
 

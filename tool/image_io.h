@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "ssao/raster/image.h"
+#include "ssao/core/plane.h"
 
 namespace ssao::io {
 

@@ -12,7 +12,7 @@
 #include "commands.h"
 #include "image_io.h"
 #include "ssao/ao/pipeline.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 #include "ssao/scenes/scene.h"
 
 namespace ssao::cli {
@@ -28,7 +28,7 @@ struct RenderOptions {
     bool json = false;
     bool radius_set = false;
     SsaoParams params;
-    KernelPath kernel = KernelPath::automatic;
+    SimdPath kernel = SimdPath::automatic;
     std::string check;              // --check GOLDEN_PREFIX
     std::optional<float> tolerance; // --tolerance T; empty: bit-exact
 };
@@ -116,7 +116,7 @@ RenderOptions parse(int argc, char** argv) {
         else if (arg == "--blur-size")
             o.params.blur_size = parse_int(arg, a.value(arg), 0, 64);
         else if (arg == "--kernel")
-            o.kernel = parse_kernel_path(a.value(arg));
+            o.kernel = parse_simd_path(a.value(arg));
         else if (arg == "--check")
             o.check = a.value(arg);
         else if (arg == "--tolerance")
@@ -156,7 +156,7 @@ void render_usage() {
         "  --no-hemisphere         sphere kernel reflected by the random vector (no normals)\n"
         "  --blur none|box|depth   blur after SSAO (default box)\n"
         "  --blur-size N           blur box side (default: the noise size)\n"
-        "  --kernel scalar|sse|avx2|avx512|auto   SIMD path (default auto: the widest here)\n"
+        "  --kernel scalar|sse4.1|avx2|avx512|auto   SIMD path (default auto: the widest here)\n"
         "  --check GOLDEN_PREFIX   compare each buffer with GOLDEN_PREFIX.<buffer>.exr where it\n"
         "                          exists (depth, normal, ao_raw, ao), every float bit; write\n"
         "                          PREFIX.<buffer>.diff.exr per mismatch; exit 4 on a mismatch\n"

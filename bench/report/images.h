@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "ssao/raster/image.h"
+#include "ssao/core/plane.h"
 
 namespace ssao::report {
 

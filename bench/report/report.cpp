@@ -16,7 +16,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 
 #ifndef SSAO_SHARED_DIR
 #define SSAO_SHARED_DIR "../shared"
@@ -270,7 +270,7 @@ std::string machine_description() {
     return fmt("%s, %d hardware threads (shared with other work; load average at start: %s), SSAO "
                "kernel path %s, source commit %s",
                cpu.c_str(), hardware_threads(), load.substr(0, 14).c_str(),
-               to_string(resolve_kernel_path(KernelPath::automatic)), commit.c_str());
+               to_string(resolve_simd_path(SimdPath::automatic)), commit.c_str());
 }
 
 namespace {

@@ -9,7 +9,7 @@
 
 #include "images.h"
 #include "report.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 
 namespace ssao::report {
 
@@ -240,7 +240,7 @@ int run_radius(const Options& opt) {
                     p.blur = b;
                     Frame fr;
                     const Timing tm = time_frames(opt.runs, opt.quiet_wait, [&]() -> const Frame& {
-                        fr = render_frame(s.scene.mesh, cam, p, KernelPath::automatic, threads);
+                        fr = render_frame(s.scene.mesh, cam, p, SimdPath::automatic, threads);
                         return fr;
                     });
                     const double sm = tm.ssao, bm = tm.blur;

@@ -11,7 +11,7 @@
 
 #include "images.h"
 #include "report.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 
 namespace ssao::report {
 
@@ -260,7 +260,7 @@ void write_strip(const Options& opt, const LoadedScene& s, const Camera& cam, co
     SsaoParams p = base;
     p.samples = opt.preset_samples;
     p.blur = opt.preset_blur;
-    const Frame f = render_frame(s.scene.mesh, cam, p, KernelPath::automatic, 2);
+    const Frame f = render_frame(s.scene.mesh, cam, p, SimdPath::automatic, 2);
     if (hash_plane(f.gbuffer.prim_id) != hash_plane(g.prim_id))
         throw Error("strip: the G-buffer differs from the reference's");
     const int factor = cam.width >= 1800 ? 4 : 3;
@@ -310,7 +310,7 @@ int run_sweep(const Options& opt) {
                         Frame f;
                         const Timing tm =
                             time_frames(opt.runs, opt.quiet_wait, [&]() -> const Frame& {
-                                f = render_frame(s.scene.mesh, cam, p, KernelPath::automatic,
+                                f = render_frame(s.scene.mesh, cam, p, SimdPath::automatic,
                                                  threads);
                                 return f;
                             });

@@ -10,7 +10,7 @@ TwinMeasurement measure_twin(GlRenderer& renderer, const Mesh& mesh, const Camer
     m.triangles = mesh.triangle_count();
     m.width = camera.width;
     m.height = camera.height;
-    const Frame ours = render_frame(mesh, camera, params, KernelPath::automatic, threads);
+    const Frame ours = render_frame(mesh, camera, params, SimdPath::automatic, threads);
     renderer.set_mesh(mesh);
     const GlFrame gl = renderer.render(camera, params);
     m.full = compare_frames(ours.gbuffer, ours.ao_raw, ours.ao, gl.gbuffer, gl.ao_raw, gl.ao);

@@ -61,7 +61,7 @@ TEST_CASE("glsl: SSAO shader on our G-buffer is bit-identical to compute_ao", "[
         for (const Case& c : cases) {
             SsaoParams p = c.params;
             if (s == &cornell && p.radius == rt) p.radius = rc * (p.radius / rt);
-            const FloatPlane cpu = compute_ao(ours.g, ours.proj, p, KernelPath::scalar, 1);
+            const FloatPlane cpu = compute_ao(ours.g, ours.proj, p, SimdPath::scalar, 1);
             const FloatPlane gl = renderer().compute_ao(ours.g, ours.proj, p);
             const DiffStats d = diff_stats(cpu, gl);
             INFO(s->name << ", " << c.name << ": " << d.nonzero << " px differ, max " << d.max);
@@ -76,7 +76,7 @@ TEST_CASE("glsl: blur shaders on our AO are bit-identical to blur_ao", "[glsl]")
     const OurGBuffer ours = our_gbuffer(s.mesh, cam);
     SsaoParams p;
     p.radius = default_radius(s.mesh);
-    const FloatPlane raw = compute_ao(ours.g, ours.proj, p, KernelPath::automatic, 2);
+    const FloatPlane raw = compute_ao(ours.g, ours.proj, p, SimdPath::automatic, 2);
     struct Blur {
         BlurMode mode;
         int size, noise;
@@ -95,7 +95,7 @@ TEST_CASE("glsl: blur shaders on our AO are bit-identical to blur_ao", "[glsl]")
         p.blur_size = b.size;
         p.noise_size = b.noise;
         p.blur_depth_tolerance = b.tolerance;
-        const FloatPlane cpu = blur_ao(raw, ours.g, ours.proj, p, KernelPath::scalar, 1);
+        const FloatPlane cpu = blur_ao(raw, ours.g, ours.proj, p, SimdPath::scalar, 1);
         const FloatPlane gl = renderer().blur_ao(raw, ours.g, ours.proj, p);
         const DiffStats d = diff_stats(cpu, gl);
         INFO(to_string(b.mode) << " size " << b.size << " noise " << b.noise << " tolerance "
@@ -116,7 +116,7 @@ TEST_CASE("glsl: tiny and odd image sizes render and match", "[glsl]") {
         REQUIRE(f.gbuffer.width() == wh.first);
         REQUIRE(f.ao.height() == wh.second);
         const OurGBuffer ours = our_gbuffer(s.mesh, cam);
-        const FloatPlane cpu = compute_ao(ours.g, ours.proj, p, KernelPath::automatic, 1);
+        const FloatPlane cpu = compute_ao(ours.g, ours.proj, p, SimdPath::automatic, 1);
         CHECK(diff_stats(cpu, renderer().compute_ao(ours.g, ours.proj, p)).nonzero == 0);
     }
 }

@@ -11,7 +11,7 @@
 #include "commands.h"
 #include "gl_options.h"
 #include "ssao/glsl_twin/measure.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 
 namespace ssao::glsl::cli {
 

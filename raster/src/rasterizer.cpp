@@ -37,7 +37,7 @@
 #include <glm/glm.hpp>
 
 #include "band_kernel.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 
 namespace ssao {
 

@@ -16,7 +16,7 @@ namespace ssao::reference {
 
 namespace {
 
-// FNV-1a 64, the project's hash (ssao/raster/image.h), over a byte stream.
+// FNV-1a 64, the project's hash (ssao/core/plane.h), over a byte stream.
 struct Fnv {
     uint64_t h = 0xcbf29ce484222325ull;
     void bytes(const void* data, size_t n) {

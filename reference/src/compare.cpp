@@ -15,7 +15,7 @@ FloatPlane converged_ssao(const GBuffer& gbuffer, const Projection& projection, 
     params.samples = samples;
     params.blur = BlurMode::none; // the limit of the estimator itself, not of a filter
     // The scalar path is the oracle and every SIMD path matches it bit for bit: take the fastest.
-    return compute_ao(gbuffer, projection, params, KernelPath::automatic, threads);
+    return compute_ao(gbuffer, projection, params, SimdPath::automatic, threads);
 }
 
 ErrorStats compare_foreground(const FloatPlane& estimate, const FloatPlane& reference,

@@ -6,14 +6,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include "ssao/core/random.h"
+
 namespace ssao::reference::detail {
 
-// 64-bit finalizer of SplitMix64 (Steele, Lea, Flood 2014): a bijection with full avalanche.
-inline uint64_t mix64(uint64_t z) {
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-}
+using ssao::mix64; // the project's integer hash (ssao/core/random.h)
 
 // The scramble seed of one pixel and one dimension: independent for every (x, y, scramble, dim).
 inline uint32_t pixel_seed(int x, int y, uint32_t scramble, uint32_t dim) {

@@ -21,7 +21,7 @@
 #include <tbb/task_arena.h>
 
 #include "low_discrepancy.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 #include "ssao/reference/reference.h"
 
 namespace ssao::reference {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ssao/core/det_math.h"
 #include "ssao/scenes/mesh.h"
 
 namespace ssao {

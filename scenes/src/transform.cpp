@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "ssao/core/det_math.h"
 #include "ssao/scenes/camera.h"
 #include "vector_math.h"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "ssao/scenes/mesh.h"
+#include "ssao/core/error.h"
 
 namespace ssao {
 
@@ -43,33 +43,10 @@ const char* to_string(BlurMode mode) {
     return "?";
 }
 
-const char* to_string(KernelPath path) {
-    switch (path) {
-    case KernelPath::automatic:
-        return "auto";
-    case KernelPath::scalar:
-        return "scalar";
-    case KernelPath::sse:
-        return "sse";
-    case KernelPath::avx2:
-        return "avx2";
-    case KernelPath::avx512:
-        return "avx512";
-    }
-    return "?";
-}
-
 BlurMode parse_blur_mode(const std::string& text) {
     for (BlurMode m : {BlurMode::none, BlurMode::box, BlurMode::depth})
         if (text == to_string(m)) return m;
     throw Error("unknown blur '" + text + "' (expected none, box or depth)");
-}
-
-KernelPath parse_kernel_path(const std::string& text) {
-    for (KernelPath k : {KernelPath::automatic, KernelPath::scalar, KernelPath::sse,
-                         KernelPath::avx2, KernelPath::avx512})
-        if (text == to_string(k)) return k;
-    throw Error("unknown kernel '" + text + "' (expected scalar, sse, avx2, avx512 or auto)");
 }
 
 } // namespace ssao

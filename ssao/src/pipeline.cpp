@@ -17,18 +17,18 @@ bool FrameHashes::operator==(const FrameHashes& o) const {
 }
 
 Frame render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params,
-                   KernelPath path, int threads) {
+                   SimdPath path, int threads) {
     Frame f;
     SsaoWorkspace ws;
     render_frame(mesh, camera, params, path, threads, f, ws);
     return f;
 }
 
-void render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params, KernelPath path,
+void render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params, SimdPath path,
                   int threads, Frame& f, SsaoWorkspace& ws) {
     validate_camera(camera);
     validate(params);
-    f.path = resolve_kernel_path(path);
+    f.path = resolve_simd_path(path);
     const glm::mat4 view = view_matrix(camera), proj = projection_matrix(camera);
     RasterParams rp;
     rp.width = camera.width;

@@ -7,7 +7,7 @@
 
 #include "kernel_abi.h"
 #include "ssao/ao/sampling.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 
 namespace ssao {
 
@@ -21,13 +21,13 @@ struct Kernels {
     detail::BlurRowsFn blur_h, blur_v;
 };
 
-Kernels kernels_for(KernelPath path) {
-    switch (resolve_kernel_path(path)) {
-    case KernelPath::sse:
+Kernels kernels_for(SimdPath path) {
+    switch (resolve_simd_path(path)) {
+    case SimdPath::sse41:
         return {detail::ao_rows_sse41, detail::blur_h_sse41, detail::blur_v_sse41};
-    case KernelPath::avx2:
+    case SimdPath::avx2:
         return {detail::ao_rows_avx2, detail::blur_h_avx2, detail::blur_v_avx2};
-    case KernelPath::avx512:
+    case SimdPath::avx512:
         return {detail::ao_rows_avx512, detail::blur_h_avx512, detail::blur_v_avx512};
     default:
         return {detail::ao_rows_scalar, detail::blur_h_scalar, detail::blur_v_scalar};
@@ -68,35 +68,8 @@ Projection make_projection(const glm::mat4& m) {
     return p;
 }
 
-bool kernel_path_supported(KernelPath path) {
-    switch (path) {
-    case KernelPath::automatic:
-    case KernelPath::scalar:
-        return true;
-    case KernelPath::sse:
-        return __builtin_cpu_supports("sse4.1");
-    case KernelPath::avx2:
-        return __builtin_cpu_supports("avx2");
-    case KernelPath::avx512:
-        return __builtin_cpu_supports("avx512f");
-    }
-    return false;
-}
-
-KernelPath resolve_kernel_path(KernelPath requested) {
-    if (requested == KernelPath::automatic) {
-        for (KernelPath p : {KernelPath::avx512, KernelPath::avx2, KernelPath::sse})
-            if (kernel_path_supported(p)) return p;
-        return KernelPath::scalar;
-    }
-    if (!kernel_path_supported(requested))
-        throw Error(std::string("kernel path '") + to_string(requested) +
-                    "' is not supported by this CPU");
-    return requested;
-}
-
 FloatPlane compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& params,
-                      KernelPath path, int threads) {
+                      SimdPath path, int threads) {
     FloatPlane out;
     SsaoWorkspace ws;
     compute_ao(g, proj, params, path, threads, out, ws);
@@ -104,14 +77,14 @@ FloatPlane compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams
 }
 
 FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
-                   const SsaoParams& params, KernelPath path, int threads) {
+                   const SsaoParams& params, SimdPath path, int threads) {
     FloatPlane out;
     SsaoWorkspace ws;
     blur_ao(ao, g, proj, params, path, threads, out, ws);
     return out;
 }
 
-void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& params, KernelPath path,
+void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& params, SimdPath path,
                 int threads, FloatPlane& out, SsaoWorkspace& ws) {
     validate(params);
     check_gbuffer(g, "compute_ao");
@@ -195,7 +168,7 @@ void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& para
 }
 
 void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
-             const SsaoParams& params, KernelPath path, int threads, FloatPlane& out,
+             const SsaoParams& params, SimdPath path, int threads, FloatPlane& out,
              SsaoWorkspace& ws) {
     validate(params);
     check_gbuffer(g, "blur_ao");

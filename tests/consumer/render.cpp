@@ -49,9 +49,9 @@ int main(int argc, char** argv) {
         p.blur_depth_tolerance = 0.05f;
 
         const ssao::Frame fast =
-            ssao::render_frame(scene.mesh, scene.camera, p, ssao::KernelPath::automatic, 4);
+            ssao::render_frame(scene.mesh, scene.camera, p, ssao::SimdPath::automatic, 4);
         const ssao::Frame ref =
-            ssao::render_frame(scene.mesh, scene.camera, p, ssao::KernelPath::scalar, 1);
+            ssao::render_frame(scene.mesh, scene.camera, p, ssao::SimdPath::scalar, 1);
         const ssao::FrameHashes h = ssao::hash_frame(fast);
         std::printf("%s, 4 threads: depth %s ao_raw %s ao %s\n", ssao::to_string(fast.path),
                     ssao::hash_hex(h.depth).c_str(), ssao::hash_hex(h.ao_raw).c_str(),

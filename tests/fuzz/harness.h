@@ -21,7 +21,7 @@
 
 #include "ssao/ao/pipeline.h"
 #include "ssao/ao/ssao.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 #include "ssao/raster/rasterizer.h"
 #include "ssao/scenes/camera.h"
 #include "ssao/scenes/scene.h"
@@ -276,26 +276,26 @@ inline std::string raster_one_input(const uint8_t* data, size_t size) {
         validate(p);
     } catch (const Error&) {
         try {
-            compute_ao(g, pr, p, KernelPath::scalar, 1);
+            compute_ao(g, pr, p, SimdPath::scalar, 1);
         } catch (const Error&) {
             return "";
         }
         return "compute_ao accepted parameters that validate refuses";
     }
-    const FloatPlane ao = compute_ao(g, pr, p, KernelPath::scalar, 1);
+    const FloatPlane ao = compute_ao(g, pr, p, SimdPath::scalar, 1);
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             const float a = ao.at(x, y);
             if (!(a >= 0.0f && a <= 1.0f)) return "raw AO outside [0, 1]";
             if (g.depth.at(x, y) == 1.0f && a != 1.0f) return "background AO is not 1";
         }
-    const FloatPlane blurred = blur_ao(ao, g, pr, p, KernelPath::scalar, 1);
+    const FloatPlane blurred = blur_ao(ao, g, pr, p, SimdPath::scalar, 1);
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x)
             if (!(blurred.at(x, y) >= 0.0f && blurred.at(x, y) <= 1.0f))
                 return "blurred AO outside [0, 1]";
-    for (KernelPath k : {KernelPath::sse, KernelPath::avx2, KernelPath::avx512}) {
-        if (!kernel_path_supported(k)) continue;
+    for (SimdPath k : {SimdPath::sse41, SimdPath::avx2, SimdPath::avx512}) {
+        if (!simd_path_supported(k)) continue;
         const FloatPlane a = compute_ao(g, pr, p, k, threads);
         if (!same_bits(a, ao)) return std::string("raw AO differs on path ") + to_string(k);
         if (!same_bits(blur_ao(a, g, pr, p, k, threads), blurred))

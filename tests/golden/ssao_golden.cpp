@@ -26,7 +26,7 @@
 #include "golden_check.h"
 #include "image_io.h"
 #include "ssao/ao/pipeline.h"
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 #include "ssao/scenes/scene.h"
 
 namespace fs = std::filesystem;
@@ -126,13 +126,13 @@ std::string params_text(const SsaoParams& p) {
 // CPUID dispatch, forced through SSAO_RASTER_ISA; nullptr leaves the environment as it was).
 struct Cell {
     int threads;
-    KernelPath kernel;
+    SimdPath kernel;
     const char* raster = nullptr;
     std::string name() const {
         return std::string(to_string(kernel)) + "-t" + std::to_string(threads);
     }
 };
-const Cell kReferenceCell{1, KernelPath::scalar, "sse4.1"};
+const Cell kReferenceCell{1, SimdPath::scalar, "sse4.1"};
 
 // The rasterizer reads SSAO_RASTER_ISA on every call; a cell without a choice gets the value the
 // process started with back.
@@ -396,7 +396,7 @@ struct Options {
     std::set<std::string> only; // --cases
     bool reduced = false;       // --set reduced
     std::optional<int> threads;
-    KernelPath kernel = KernelPath::automatic;
+    SimdPath kernel = SimdPath::automatic;
     int repeat = 0;
     fs::path golden_dir = fs::path(SSAO_SOURCE_DIR) / "tests" / "golden";
     fs::path output_dir = SSAO_GOLDEN_OUTPUT_DIR;
@@ -566,7 +566,7 @@ Options parse(int argc, char** argv) {
         } else if (arg == "--threads") {
             o.threads = cli::parse_int(arg, a.value(arg), 1, 1024);
         } else if (arg == "--kernel") {
-            o.kernel = parse_kernel_path(a.value(arg));
+            o.kernel = parse_simd_path(a.value(arg));
         } else if (arg == "--golden-dir") {
             o.golden_dir = a.value(arg);
         } else if (arg == "--output-dir") {
@@ -619,12 +619,12 @@ std::vector<std::string> shared_views_without_case() {
 std::vector<Cell> matrix_cells() {
     std::vector<Cell> cells;
     std::printf("matrix kernels (ssao path/raster tile kernel):");
-    const std::pair<KernelPath, const char*> kernels[] = {{KernelPath::scalar, "sse4.1"},
-                                                          {KernelPath::sse, "sse4.1"},
-                                                          {KernelPath::avx2, "avx2"},
-                                                          {KernelPath::avx512, "avx512"}};
+    const std::pair<SimdPath, const char*> kernels[] = {{SimdPath::scalar, "sse4.1"},
+                                                          {SimdPath::sse41, "sse4.1"},
+                                                          {SimdPath::avx2, "avx2"},
+                                                          {SimdPath::avx512, "avx512"}};
     for (const auto& [k, raster] : kernels)
-        if (kernel_path_supported(k)) {
+        if (simd_path_supported(k)) {
             std::printf(" %s/%s", to_string(k), raster);
             for (int t : {1, 2, 3, 8}) cells.push_back({t, k, raster});
         } else {
@@ -797,7 +797,7 @@ int run_update(const Options& o) {
     for (const Case& c : all_cases()) {
         const Scene scene = load_scene(resolve(c.source));
         const Render ref = render(scene, c, kReferenceCell);
-        const Render fast = render(scene, c, {hardware_threads(), KernelPath::automatic});
+        const Render fast = render(scene, c, {hardware_threads(), SimdPath::automatic});
         const std::vector<Buffer> rb = ref.buffers(), fb = fast.buffers();
         for (size_t k = 0; k < rb.size(); ++k)
             if (rb[k].hash() != fb[k].hash())

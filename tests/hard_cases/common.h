@@ -17,9 +17,11 @@
 #include <glm/glm.hpp>
 
 #include "ssao/ao/pipeline.h"
+#include "ssao/core/random.h"
 #include "ssao/raster/rasterizer.h"
 #include "ssao/scenes/camera.h"
 #include "ssao/scenes/scene.h"
+#include "ssao/core/det_math.h"
 
 namespace ssao::hard {
 
@@ -86,21 +88,10 @@ inline std::string table(const std::vector<std::string>& head,
 }
 
 // ---------------------------------------------------------------------------------------------
-// Deterministic inputs: an integer PRNG (SplitMix64, Steele et al. 2014) and rotations from random
+// Deterministic inputs: the project's integer PRNG (SplitMix64) and rotations from random
 // unit quaternions (uniform on SO(3), no trigonometry).
 
-struct Rng {
-    uint64_t s;
-    explicit Rng(uint64_t seed) : s(seed) {}
-    uint64_t next() {
-        uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    double unit() { return double(next() >> 11) * 0x1p-53; } // [0, 1)
-    double range(double a, double b) { return a + (b - a) * unit(); }
-};
+using Rng = SplitMix64;
 
 inline glm::dmat3 random_rotation(Rng& rng) {
     double q[4], n2;

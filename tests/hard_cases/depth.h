@@ -149,7 +149,7 @@ inline Case depth_precision_ao() {
             p.blur = BlurMode::none;
             const glm::mat4 P = projection_matrix(cam);
             const GBuffer g = rasterize(m, view_matrix(cam), P, raster_params(W, H));
-            const FloatPlane ao = compute_ao(g, make_projection(P), p, KernelPath::automatic, 1);
+            const FloatPlane ao = compute_ao(g, make_projection(P), p, SimdPath::automatic, 1);
             size_t px = 0, dark = 0;
             double sum = 0;
             for (int y = 0; y < H; ++y)

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
                                            "g++ "
 #endif
                                            __VERSION__) +
-          ", SSAO kernel path `" + ssao::to_string(ssao::resolve_kernel_path(ssao::KernelPath::automatic)) +
+          ", SSAO kernel path `" + ssao::to_string(ssao::resolve_simd_path(ssao::SimdPath::automatic)) +
           "`; all cases took " + fmt(total) + " s.\n\n";
     md += "## Summary\n\n";
     md += "| case | what could go wrong | figure | measured | bound | |\n|---|---|---|---|---|---|\n";

@@ -22,7 +22,7 @@ inline Case odd_sizes() {
                             {300, 1}, {129, 65}, {1001, 3}, {65536, 1}, {1, 65536}};
     const Scene scene = default_scene();
     size_t configs = 0, mismatches = 0, out_of_range = 0, pixels = 0;
-    const std::vector<KernelPath> paths = supported_paths();
+    const std::vector<SimdPath> paths = supported_paths();
     for (const auto& wh : sizes) {
         Camera cam = scene.camera;
         cam.width = wh[0];
@@ -40,15 +40,15 @@ inline Case odd_sizes() {
                           hash_plane(g.prim_id) != hash_plane(g2.prim_id);
         }
         SsaoParams p = ao_params(default_radius(scene.mesh), 16);
-        const FloatPlane ref = compute_ao(g, proj, p, KernelPath::scalar, 1);
+        const FloatPlane ref = compute_ao(g, proj, p, SimdPath::scalar, 1);
         pixels += size_t(cam.width) * cam.height;
         for (int y = 0; y < cam.height; ++y)
             for (int x = 0; x < cam.width; ++x)
                 out_of_range += !(ref.at(x, y) >= 0.0f && ref.at(x, y) <= 1.0f);
         for (const BlurMode b : {BlurMode::box, BlurMode::depth}) {
             p.blur = b;
-            const FloatPlane ref_blur = blur_ao(ref, g, proj, p, KernelPath::scalar, 1);
-            for (KernelPath k : paths)
+            const FloatPlane ref_blur = blur_ao(ref, g, proj, p, SimdPath::scalar, 1);
+            for (SimdPath k : paths)
                 for (int threads : {1, 2, 3}) {
                     ++configs;
                     const FloatPlane ao = compute_ao(g, proj, p, k, threads);

@@ -28,10 +28,10 @@ inline SsaoParams ao_params(float radius, int samples = 16, BlurMode blur = Blur
     return p;
 }
 
-inline std::vector<KernelPath> supported_paths() {
-    std::vector<KernelPath> paths;
-    for (KernelPath k : {KernelPath::scalar, KernelPath::sse, KernelPath::avx2, KernelPath::avx512})
-        if (kernel_path_supported(k)) paths.push_back(k);
+inline std::vector<SimdPath> supported_paths() {
+    std::vector<SimdPath> paths;
+    for (SimdPath k : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
+        if (simd_path_supported(k)) paths.push_back(k);
     return paths;
 }
 
@@ -56,7 +56,7 @@ inline Case grazing() {
         const glm::dvec3 u(200, 0, 0), v(0, 200 * cs.x, -200 * cs.y);
         const Mesh m = quad(glm::vec3(-u - v), glm::vec3(u - v), glm::vec3(u + v), glm::vec3(-u + v));
         const Render r = render_scene(m, camera({0, 0, 3}, {0, 0, 0}, 60, 0.1f, 100, W, H));
-        const FloatPlane ao = compute_ao(r.g, r.proj, ao_params(0.3f), KernelPath::automatic, 1);
+        const FloatPlane ao = compute_ao(r.g, r.proj, ao_params(0.3f), SimdPath::automatic, 1);
         size_t px = 0, dark = 0;
         double sum = 0, lo = 1;
         for (int y = 0; y < H; ++y)
@@ -123,8 +123,8 @@ inline Case halo() {
         row.push_back(fmt(reach_px));
         for (const BlurMode b : {BlurMode::none, BlurMode::box, BlurMode::depth}) {
             const SsaoParams p = ao_params(R, 32, b);
-            const FloatPlane raw = compute_ao(r.g, r.proj, p, KernelPath::automatic, 1);
-            const FloatPlane ao = blur_ao(raw, r.g, r.proj, p, KernelPath::automatic, 1);
+            const FloatPlane raw = compute_ao(r.g, r.proj, p, SimdPath::automatic, 1);
+            const FloatPlane ao = blur_ao(raw, r.g, r.proj, p, SimdPath::automatic, 1);
             // Halo: the farthest background column (from the edge) with AO < 1 in any row.
             int width = 0;
             size_t fg_dark = 0;
@@ -174,7 +174,7 @@ inline Case screen_edges() {
     // (a) A uniform tilted floor filling the screen: the border ring against the interior.
     const Render t = render_scene(quad({-40, -1, -40}, {-40, -1, 40}, {40, -1, 40}, {40, -1, -40}),
                                   camera({0, 0, 4}, {0, 0, 0}, 50, 0.1f, 100, W, H));
-    const FloatPlane tao = compute_ao(t.g, t.proj, ao_params(R, 32), KernelPath::automatic, 1);
+    const FloatPlane tao = compute_ao(t.g, t.proj, ao_params(R, 32), SimdPath::automatic, 1);
     double border = 0, interior = 0;
     size_t nb = 0, ni = 0;
     for (int y = 0; y < H; ++y)
@@ -190,7 +190,7 @@ inline Case screen_edges() {
     Mesh m = quad({-50, 0, 0}, {-50, 0, 5}, {50, 0, 5}, {50, 0, 0});
     append_mesh(m, quad({-50, 0, 0}, {50, 0, 0}, {50, 5, 0}, {-50, 5, 0}));
     const Render r = render_scene(m, camera({0, 1.2f, 3}, {0, 0.3f, 0}, 50, 0.1f, 100, W, H));
-    const FloatPlane ao = compute_ao(r.g, r.proj, ao_params(R, 32), KernelPath::automatic, 1);
+    const FloatPlane ao = compute_ao(r.g, r.proj, ao_params(R, 32), SimdPath::automatic, 1);
     // Per column: the darkest AO (the crease).
     std::vector<double> darkest(W, 1.0);
     for (int y = 0; y < H; ++y)
@@ -225,7 +225,7 @@ inline Case background() {
     Mesh sphere = builtin_mesh("sphere");
     const Render r = render_scene(sphere, camera({0, 0, 2}, {0, 0, 0}, 50, 0.1f, 10, W, H));
     size_t bad_bg = 0, bg = 0;
-    for (KernelPath k : supported_paths()) {
+    for (SimdPath k : supported_paths()) {
         const FloatPlane ao = compute_ao(r.g, r.proj, ao_params(0.4f, 32), k, 1);
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x)
@@ -242,7 +242,7 @@ inline Case background() {
             if (r.g.depth.at(x, y) < 1.0f) zero.at(x, y) = 0.0f;
     double depth_leak = 0, box_leak = 0;
     for (const BlurMode b : {BlurMode::box, BlurMode::depth}) {
-        const FloatPlane out = blur_ao(zero, r.g, r.proj, ao_params(0.4f, 16, b), KernelPath::automatic, 1);
+        const FloatPlane out = blur_ao(zero, r.g, r.proj, ao_params(0.4f, 16, b), SimdPath::automatic, 1);
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) {
                 const bool fg = r.g.depth.at(x, y) < 1.0f;
@@ -253,7 +253,7 @@ inline Case background() {
     }
     // An empty scene: everything is background.
     const Render e = render_scene(Mesh(), camera({0, 0, 2}, {0, 0, 0}, 50, 0.1f, 10, W, H));
-    const FloatPlane eao = compute_ao(e.g, e.proj, ao_params(0.4f), KernelPath::automatic, 1);
+    const FloatPlane eao = compute_ao(e.g, e.proj, ao_params(0.4f), SimdPath::automatic, 1);
     size_t empty_bad = 0;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) empty_bad += eao.at(x, y) != 1.0f || e.g.depth.at(x, y) != 1.0f;
@@ -291,7 +291,7 @@ inline Case thin_occluders() {
         append_mesh(m, plate);
         const Camera cam = camera({0, 2.2f, 2.2f}, {0, 0, 0}, 50, 0.05f, 50, W, H);
         const Render r = render_scene(m, cam);
-        const FloatPlane ao = compute_ao(r.g, r.proj, ao_params(R, 32), KernelPath::automatic, 1);
+        const FloatPlane ao = compute_ao(r.g, r.proj, ao_params(R, 32), SimdPath::automatic, 1);
         // Floor pixels whose floor point lies within R of the plate's footprint, outside it.
         const glm::dmat4 inv_v = glm::inverse(glm::dmat4(r.V));
         double sum = 0;
@@ -364,7 +364,7 @@ inline Case samples_near_eye() {
         for (const bool hemisphere : {true, false}) {
             SsaoParams p = ao_params(s.radius, 32);
             p.hemisphere = hemisphere;
-            const FloatPlane ref = compute_ao(r.g, r.proj, p, KernelPath::scalar, 1);
+            const FloatPlane ref = compute_ao(r.g, r.proj, p, SimdPath::scalar, 1);
             for (int y = 0; y < H; ++y)
                 for (int x = 0; x < W; ++x) {
                     const float a = ref.at(x, y);
@@ -372,7 +372,7 @@ inline Case samples_near_eye() {
                     bad += !(a >= 0.0f && a <= 1.0f);
                     if (r.g.depth.at(x, y) < 1.0f) sum += a, ++fg;
                 }
-            for (KernelPath k : supported_paths())
+            for (SimdPath k : supported_paths())
                 mismatch += hash_plane(compute_ao(r.g, r.proj, p, k, 2)) != hash_plane(ref);
         }
         rows.push_back({s.name, fmt(double(fg)), fmt(fg ? sum / fg : 1.0)});

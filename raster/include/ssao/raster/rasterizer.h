@@ -5,7 +5,7 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "ssao/raster/image.h"
+#include "ssao/core/plane.h"
 #include "ssao/scenes/mesh.h"
 
 namespace ssao {

@@ -34,15 +34,6 @@ CameraProblem find_camera_problem(const Camera& camera);
 // [1, 65536] or more than 2^28 pixels).
 void validate_camera(const Camera& camera);
 
-// tan(x) for |x| < pi/2, correctly rounded to float in all tested cases: evaluated in double as
-// sin/cos Taylor series in a fixed order, using only + - * /. Replaces std::tan, whose last bit is
-// the platform's.
-float tan_deterministic(float x);
-
-// Square root and sin/cos companions with the same guarantees (sqrt is IEEE-exact already).
-double sin_deterministic(double x); // any finite x (reduced by multiples of 2*pi in double)
-double cos_deterministic(double x);
-
 // Same matrix as glm::lookAt(eye, target, up) (right-handed, looking down -Z).
 glm::mat4 view_matrix(const Camera& camera);
 

@@ -2,23 +2,18 @@
 #pragma once
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
+
+#include "ssao/core/error.h"
 
 #if defined(GLM_FORCE_INTRINSICS) || defined(GLM_FORCE_SSE2) || defined(GLM_FORCE_AVX)
 #error "GLM's SIMD mode changes rounding; this project needs GLM's plain scalar code"
 #endif
 
 namespace ssao {
-
-// Every error a user can cause (bad file, bad parameter) is reported as this, with a message that
-// names the file, line or parameter at fault.
-struct Error : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 // A triangle list in world space. `normals` is either empty (the rasterizer then writes face
 // normals) or holds one unit normal per position.

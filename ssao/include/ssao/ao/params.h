@@ -7,7 +7,6 @@
 namespace ssao {
 
 enum class BlurMode { none, box, depth };
-enum class KernelPath { automatic, scalar, sse, avx2, avx512 };
 
 // Defaults are documented here and in README.md ("The algorithm"). Golden tests and benchmarks set
 // every field explicitly, so a change of default never changes their expectations.
@@ -41,8 +40,6 @@ struct SsaoParams {
 void validate(const SsaoParams& params);
 
 const char* to_string(BlurMode mode);
-const char* to_string(KernelPath path);
 BlurMode parse_blur_mode(const std::string& text);     // throws ssao::Error
-KernelPath parse_kernel_path(const std::string& text); // throws ssao::Error
 
 } // namespace ssao

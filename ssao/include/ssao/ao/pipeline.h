@@ -9,7 +9,7 @@ namespace ssao {
 struct Frame {
     GBuffer gbuffer;
     FloatPlane ao_raw, ao;
-    KernelPath path = KernelPath::scalar; // the path that ran
+    SimdPath path = SimdPath::scalar; // the path that ran
     double raster_ms = 0, ssao_ms = 0, blur_ms = 0;
 };
 
@@ -20,10 +20,10 @@ struct FrameHashes {
 };
 
 Frame render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params,
-                   KernelPath path = KernelPath::automatic, int threads = 1);
+                   SimdPath path = SimdPath::automatic, int threads = 1);
 // The same into an existing frame, reusing its buffers (and the workspace) when the size matches:
 // for repeated renders and benchmarks.
-void render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params, KernelPath path,
+void render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params, SimdPath path,
                   int threads, Frame& frame, SsaoWorkspace& workspace);
 FrameHashes hash_frame(const Frame& frame);
 

@@ -6,16 +6,9 @@
 
 #include <glm/vec3.hpp>
 
-namespace ssao {
+#include "ssao/core/random.h"
 
-// PCG32 (O'Neill 2014, XSH-RR output): integer-only, so the stream is the same on every platform.
-struct Pcg32 {
-    uint64_t state = 0, inc = 1;
-    explicit Pcg32(uint64_t seed, uint64_t stream = 0);
-    uint32_t next();
-    // Uniform in [0, 1) with 24 random bits: exact in float.
-    float next_unit();
-};
+namespace ssao {
 
 // N vectors in the unit hemisphere z > 0 (or the whole ball), denser near the centre: point i is
 // drawn uniformly in the unit ball by rejection, then scaled by lerp(0.1, 1, (i/N)^2).

@@ -6,6 +6,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "ssao/ao/params.h"
+#include "ssao/core/simd_path.h"
 #include "ssao/raster/rasterizer.h"
 
 namespace ssao {
@@ -20,18 +21,14 @@ struct Projection {
 Projection
 make_projection(const glm::mat4& projection); // throws ssao::Error if not a GL perspective
 
-// The ISA path that `automatic` picks on this CPU, and whether a path can run here.
-KernelPath resolve_kernel_path(KernelPath requested); // throws ssao::Error if unsupported
-bool kernel_path_supported(KernelPath path);
-
 // Raw AO in [0, 1] (1 = unoccluded, and for background pixels). Bit-identical for every path and
 // thread count.
 FloatPlane compute_ao(const GBuffer& gbuffer, const Projection& projection,
-                      const SsaoParams& params, KernelPath path, int threads);
+                      const SsaoParams& params, SimdPath path, int threads);
 
 // The blur selected by params.blur (none returns a copy). Same guarantees as compute_ao.
 FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& gbuffer, const Projection& projection,
-                   const SsaoParams& params, KernelPath path, int threads);
+                   const SsaoParams& params, SimdPath path, int threads);
 
 // Reusable memory for repeated frames: the outputs and scratch planes keep their allocation when
 // the size does not change (fresh pages cost more than a blur pass here).
@@ -41,9 +38,9 @@ struct SsaoWorkspace {
     std::vector<float> ndc_x_inv_p00; // per column (AoJob::ndc_x_inv_p00)
 };
 void compute_ao(const GBuffer& gbuffer, const Projection& projection, const SsaoParams& params,
-                KernelPath path, int threads, FloatPlane& out, SsaoWorkspace& workspace);
+                SimdPath path, int threads, FloatPlane& out, SsaoWorkspace& workspace);
 void blur_ao(const FloatPlane& ao, const GBuffer& gbuffer, const Projection& projection,
-             const SsaoParams& params, KernelPath path, int threads, FloatPlane& out,
+             const SsaoParams& params, SimdPath path, int threads, FloatPlane& out,
              SsaoWorkspace& workspace);
 
 } // namespace ssao

@@ -1,4 +1,4 @@
-#include "ssao/raster/parallel.h"
+#include "ssao/core/parallel.h"
 
 #include <algorithm>
 #include <memory>

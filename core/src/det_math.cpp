@@ -3,7 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "ssao/scenes/camera.h"
+#include "ssao/core/det_math.h"
+#include "ssao/core/det_math_lanes.h"
 
 namespace ssao {
 
@@ -129,6 +130,18 @@ float tan_deterministic(float x) {
     const double s = sin_kernel(r), c = cos_kernel(r);
     // tan has period pi: odd quadrants are -cot(r).
     return static_cast<float>((q & 1) ? -c / s : s / c);
+}
+
+float acos_deterministic(float x) {
+    return det::acos<det::ScalarLane>(x);
+}
+
+float atan2_deterministic(float y, float x) {
+    return det::atan2<det::ScalarLane>(y, x);
+}
+
+void sincos_deterministic(float x, float& sin_x, float& cos_x) {
+    det::sincos<det::ScalarLane>(x, sin_x, cos_x);
 }
 
 } // namespace ssao

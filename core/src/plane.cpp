@@ -1,4 +1,4 @@
-#include "ssao/raster/image.h"
+#include "ssao/core/plane.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -85,9 +85,9 @@ Setup load(const Options& o) {
     s.camera.width = o.width;
     s.camera.height = o.height;
     validate_camera(s.camera);
-    s.params.samples = o.samples;
-    s.params.blur = o.blur;
-    s.params.radius = default_radius(s.scene.mesh);
+    s.params.sampling.samples = o.samples;
+    s.params.blur.mode = o.blur;
+    s.params.occlusion.radius = default_radius(s.scene.mesh);
     validate(s.params);
     return s;
 }
@@ -213,7 +213,7 @@ int race(int argc, char** argv) {
         "race: %s, %dx%d, %zu triangles, %d samples, radius %g, %s blur; %d timed runs each "
         "(after 2 untimed), ours and llvmpipe alternating; medians in ms\n",
         o.file.c_str(), o.width, o.height, s.scene.mesh.triangle_count(), o.samples,
-        s.params.radius, to_string(o.blur), o.runs);
+        s.params.occlusion.radius, to_string(o.blur), o.runs);
     cpu_set_t all;
     sched_getaffinity(0, sizeof all, &all);
     struct Pairing {

@@ -42,8 +42,8 @@ int main(int argc, char** argv) {
             const Projection proj = make_projection(P);
             for (int n : {8, 16, 32}) {
                 SsaoParams p;
-                p.samples = n;
-                p.radius = default_radius(s.mesh);
+                p.sampling.samples = n;
+                p.occlusion.radius = default_radius(s.mesh);
                 std::vector<std::vector<double>> t(paths.size() * 2);
                 // Steady state, as in an application's frame loop: output and scratch planes are
                 // reused, so the times are the kernel's, not fresh pages being faulted in.
@@ -68,10 +68,10 @@ int main(int argc, char** argv) {
             }
             // Blur, once per size: box and depth-aware, each path, 1 and 2 threads.
             SsaoParams p;
-            p.radius = default_radius(s.mesh);
+            p.occlusion.radius = default_radius(s.mesh);
             const FloatPlane ao = compute_ao(g, proj, p, SimdPath::automatic, 2);
             for (BlurMode b : {BlurMode::box, BlurMode::depth}) {
-                p.blur = b;
+                p.blur.mode = b;
                 std::string row = "| " + name + " | " + std::to_string(w) + "x" +
                                   std::to_string(h) + " | " + to_string(b) + " |";
                 for (SimdPath k : paths)

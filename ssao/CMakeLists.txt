@@ -2,20 +2,23 @@ add_library(ssao_ssao
   src/params.cpp
   src/sampling.cpp
   src/ssao.cpp
-  src/ssao_reference.cpp
-  src/ssao_sse41.cpp
-  src/ssao_avx2.cpp
-  src/ssao_avx512.cpp
+  src/seed_method.cpp
+  src/seed_reference.cpp
+  src/blur_reference.cpp
+  src/path_scalar.cpp
+  src/path_sse41.cpp
+  src/path_avx2.cpp
+  src/path_avx512.cpp
   src/pipeline.cpp)
 add_library(ssao::ssao ALIAS ssao_ssao)
 set_target_properties(ssao_ssao PROPERTIES EXPORT_NAME ssao)
-# One kernel source, one translation unit per ISA, chosen at run time from CPUID. No -mfma: the
+# One twin per method, one translation unit per ISA, chosen at run time from CPUID. No -mfma: the
 # scalar reference has no fused multiply-add, so neither may the SIMD twins.
-set_source_files_properties(src/ssao_sse41.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1")
-set_source_files_properties(src/ssao_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+set_source_files_properties(src/path_sse41.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1")
+set_source_files_properties(src/path_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
 # AVX-512F implies FMA in LLVM (clang turns AVX-512F off under -mno-fma); -ffp-contract=off already
 # forbids fusing, and the intrinsics used are plain multiplies and adds.
-set_source_files_properties(src/ssao_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+set_source_files_properties(src/path_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 target_include_directories(ssao_ssao PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ssao_ssao PUBLIC ssao::raster ssao::scenes PRIVATE TBB::tbb ssao_build_flags)

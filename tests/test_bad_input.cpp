@@ -547,11 +547,11 @@ TEST_CASE("API: rasterize, make_projection, compute_ao and blur_ao refuse bad in
     CHECK_THROWS_WITH(blur_ao(FloatPlane(3, 3), good, proj, p, SimdPath::scalar, 1), Contains("sizes"));
     for (int k = 0; k < 5; ++k) {
         SsaoParams bad;
-        if (k == 0) bad.bias = 1.0f;
-        if (k == 1) bad.blur_size = 65;
-        if (k == 2) bad.blur_depth_tolerance = 0.0f;
-        if (k == 3) bad.radius = 1e31f;
-        if (k == 4) bad.blur = BlurMode(7);
+        if (k == 0) bad.occlusion.bias = 1.0f;
+        if (k == 1) bad.blur.size = 65;
+        if (k == 2) bad.blur.depth_tolerance = 0.0f;
+        if (k == 3) bad.occlusion.radius = 1e31f;
+        if (k == 4) bad.blur.mode = BlurMode(7);
         INFO("case " << k);
         CHECK_THROWS_AS(compute_ao(good, proj, bad, SimdPath::scalar, 1), Error);
         CHECK_THROWS_AS(blur_ao(FloatPlane(8, 8), good, proj, bad, SimdPath::scalar, 1), Error);

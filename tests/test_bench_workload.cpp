@@ -61,9 +61,9 @@ TEST_CASE("bench workload: scenes, items and pinned presets", "[bench]") {
     for (const workload::Item& item : w.items) {
         CHECK_NOTHROW(validate(item.params));
         const bool light = item.preset == workload::Preset::light;
-        CHECK(item.params.samples == (light ? 8 : 32));
-        CHECK(item.params.blur == (light ? BlurMode::box : BlurMode::depth));
-        CHECK(item.params.radius == w.scenes[item.scene].radius);
+        CHECK(item.params.sampling.samples == (light ? 8 : 32));
+        CHECK(item.params.blur.mode == (light ? BlurMode::box : BlurMode::depth));
+        CHECK(item.params.occlusion.radius == w.scenes[item.scene].radius);
     }
     for (const workload::BenchScene& s : w.scenes) {
         CHECK(s.mesh.normals.size() == s.mesh.positions.size());

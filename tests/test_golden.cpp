@@ -134,7 +134,7 @@ TEST_CASE("golden compare: the in-memory API renders the same bits twice", "[gol
     s.camera.width = 96;
     s.camera.height = 54;
     SsaoParams p;
-    p.radius = 1.0f;
+    p.occlusion.radius = 1.0f;
     const Frame f1 = render_frame(s.mesh, s.camera, p, SimdPath::automatic, 3);
     Frame f2 = render_frame(s.mesh, s.camera, p, SimdPath::scalar, 1);
     CHECK(compare_images(f1.gbuffer.depth, f2.gbuffer.depth).equal());

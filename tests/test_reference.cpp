@@ -261,19 +261,19 @@ TEST_CASE("reference: the default preset stays close to both references", "[refe
     const GBuffer g = raster(s.mesh, s.camera);
     const Projection proj = make_projection(projection_matrix(s.camera));
     SsaoParams preset;
-    REQUIRE(preset.samples == 8);
-    REQUIRE(preset.blur == BlurMode::box);
-    preset.radius = default_radius(s.mesh);
+    REQUIRE(preset.sampling.samples == 8);
+    REQUIRE(preset.blur.mode == BlurMode::box);
+    preset.occlusion.radius = default_radius(s.mesh);
     const FloatPlane raw = compute_ao(g, proj, preset, SimdPath::automatic, 2);
     const FloatPlane ours = blur_ao(raw, g, proj, preset, SimdPath::automatic, 2);
 
     SsaoParams conv_params = preset;
-    conv_params.seed = 101; // independent of the tested kernel
+    conv_params.sampling.seed = 101; // independent of the tested kernel
     const FloatPlane conv = converged_ssao(g, proj, conv_params, 2, 4096);
     RayAoParams rp;
     rp.rays = 256;
-    rp.radius = preset.radius;
-    rp.falloff_power = preset.falloff_power;
+    rp.radius = preset.occlusion.radius;
+    rp.falloff_power = preset.occlusion.falloff_power;
     const FloatPlane rt = RayTracer(s.mesh, 2).ambient_occlusion(s.camera, g, rp, 2);
 
     const ErrorStats grain = compare_foreground(ours, conv, g);

@@ -49,9 +49,9 @@ std::vector<SimdPath> supported_paths() {
 
 SsaoParams params_with(float radius, int samples = 16) {
     SsaoParams p;
-    p.radius = radius;
-    p.samples = samples;
-    p.blur = BlurMode::none;
+    p.occlusion.radius = radius;
+    p.sampling.samples = samples;
+    p.blur.mode = BlurMode::none;
     return p;
 }
 
@@ -245,7 +245,7 @@ TEST_CASE("ssao: blurs keep a constant image constant, the depth blur respects d
     for (SimdPath k : supported_paths())
         for (BlurMode b : {BlurMode::box, BlurMode::depth}) {
             SsaoParams p = params_with(0.3f);
-            p.blur = b;
+            p.blur.mode = b;
             const FloatPlane out = blur_ao(flat, r.g, r.proj, p, k, 3);
             const FloatPlane stepped = blur_ao(step, r.g, r.proj, p, k, 3);
             size_t changed = 0, mixed = 0;
@@ -305,8 +305,8 @@ TEST_CASE("ssao: the banded box blur gives the bits of the plain two-pass defini
                     expected.at(x, y) = sum / float(size);
                 }
             SsaoParams p = params_with(0.3f);
-            p.blur = BlurMode::box;
-            p.blur_size = size;
+            p.blur.mode = BlurMode::box;
+            p.blur.size = size;
             for (SimdPath k : supported_paths())
                 for (int threads : {1, 3}) {
                     const FloatPlane out = blur_ao(ao, r.g, r.proj, p, k, threads);
@@ -324,22 +324,22 @@ TEST_CASE("ssao: the banded box blur gives the bits of the plain two-pass defini
 
 TEST_CASE("ssao: parameters are validated with clear errors", "[ssao]") {
     SsaoParams p;
-    p.samples = 0;
+    p.sampling.samples = 0;
     CHECK_THROWS_WITH(validate(p), Catch::Contains("samples"));
     p = SsaoParams();
-    p.samples = 5000;
+    p.sampling.samples = 5000;
     CHECK_THROWS_WITH(validate(p), Catch::Contains("1..4096"));
     p = SsaoParams();
-    p.radius = std::numeric_limits<float>::quiet_NaN();
+    p.occlusion.radius = std::numeric_limits<float>::quiet_NaN();
     CHECK_THROWS_WITH(validate(p), Catch::Contains("radius"));
     p = SsaoParams();
-    p.radius = -1;
+    p.occlusion.radius = -1;
     CHECK_THROWS_AS(validate(p), Error);
     p = SsaoParams();
-    p.noise_size = 0;
+    p.sampling.noise_size = 0;
     CHECK_THROWS_WITH(validate(p), Catch::Contains("noise_size"));
     p = SsaoParams();
-    p.falloff_power = 9;
+    p.occlusion.falloff_power = 9;
     CHECK_THROWS_WITH(validate(p), Catch::Contains("falloff_power"));
     CHECK_THROWS_WITH(parse_blur_mode("gauss"), Catch::Contains("gauss"));
     CHECK_THROWS_WITH(parse_simd_path("neon"), Catch::Contains("neon"));
@@ -362,13 +362,13 @@ TEST_CASE("ssao: every SIMD path and thread count gives the scalar bits on every
             const Rendered r = render(s.mesh, s.camera, 2);
             for (bool hemisphere : {true, false}) {
                 SsaoParams p = params_with(default_radius(s.mesh), 12);
-                p.hemisphere = hemisphere;
-                p.falloff_power = hemisphere ? 1 : 2;
+                p.sampling.hemisphere = hemisphere;
+                p.occlusion.falloff_power = hemisphere ? 1 : 2;
                 const FloatPlane ref = compute_ao(r.g, r.proj, p, SimdPath::scalar, 1);
                 SsaoParams pb = p;
-                pb.blur = BlurMode::depth;
+                pb.blur.mode = BlurMode::depth;
                 const FloatPlane ref_depth = blur_ao(ref, r.g, r.proj, pb, SimdPath::scalar, 1);
-                pb.blur = BlurMode::box;
+                pb.blur.mode = BlurMode::box;
                 const FloatPlane ref_box = blur_ao(ref, r.g, r.proj, pb, SimdPath::scalar, 1);
                 const uint64_t h = hash_plane(ref), hd = hash_plane(ref_depth),
                                hb = hash_plane(ref_box);
@@ -382,9 +382,9 @@ TEST_CASE("ssao: every SIMD path and thread count gives the scalar bits on every
                                   << hemisphere);
                         const FloatPlane ao = compute_ao(r.g, r.proj, p, k, threads);
                         CHECK(hash_plane(ao) == h);
-                        pb.blur = BlurMode::depth;
+                        pb.blur.mode = BlurMode::depth;
                         CHECK(hash_plane(blur_ao(ao, r.g, r.proj, pb, k, threads)) == hd);
-                        pb.blur = BlurMode::box;
+                        pb.blur.mode = BlurMode::box;
                         CHECK(hash_plane(blur_ao(ao, r.g, r.proj, pb, k, threads)) == hb);
                     }
             }

@@ -227,7 +227,7 @@ Run run_item(const Workload& w, const Item& item, int threads, SimdPath kernel, 
     r.frame_s = stat_of(r.frame);
     r.fps = r.frame_s.median > 0 ? 1000.0 / r.frame_s.median : 0;
     r.mpx_samples_per_s = r.ssao_s.median > 0
-                              ? double(w.width) * double(w.height) * double(item.params.samples) /
+                              ? double(w.width) * double(w.height) * double(item.params.sampling.samples) /
                                     (r.ssao_s.median * 1000.0)
                               : 0;
     return r;
@@ -401,15 +401,15 @@ std::string jhashes(const FrameHashes& h) {
 }
 
 std::string jparams(const SsaoParams& p) {
-    return "{\"samples\": " + std::to_string(p.samples) +
-           ", \"radius\": " + jnum(double(p.radius), 6) + ", \"bias\": " + jnum(double(p.bias), 6) +
-           ", \"falloff_power\": " + std::to_string(p.falloff_power) +
-           ", \"noise_size\": " + std::to_string(p.noise_size) +
-           ", \"seed\": " + std::to_string(p.seed) +
-           ", \"hemisphere\": " + (p.hemisphere ? "true" : "false") +
-           ", \"blur\": " + jstr(to_string(p.blur)) +
-           ", \"blur_size\": " + std::to_string(p.blur_size) +
-           ", \"blur_depth_tolerance\": " + jnum(double(p.blur_depth_tolerance), 6) + "}";
+    return "{\"samples\": " + std::to_string(p.sampling.samples) +
+           ", \"radius\": " + jnum(double(p.occlusion.radius), 6) + ", \"bias\": " + jnum(double(p.occlusion.bias), 6) +
+           ", \"falloff_power\": " + std::to_string(p.occlusion.falloff_power) +
+           ", \"noise_size\": " + std::to_string(p.sampling.noise_size) +
+           ", \"seed\": " + std::to_string(p.sampling.seed) +
+           ", \"hemisphere\": " + (p.sampling.hemisphere ? "true" : "false") +
+           ", \"blur\": " + jstr(to_string(p.blur.mode)) +
+           ", \"blur_size\": " + std::to_string(p.blur.size) +
+           ", \"blur_depth_tolerance\": " + jnum(double(p.blur.depth_tolerance), 6) + "}";
 }
 
 std::string jworkload(const Result& res, Repeats rep) {

@@ -40,16 +40,16 @@ inline const char* to_string(Preset p) {
 // Every SsaoParams field is set here, so a change of a library default cannot change the workload.
 inline SsaoParams preset_params(Preset p, float radius) {
     SsaoParams s;
-    s.samples = p == Preset::light ? 8 : 32;
-    s.radius = radius;
-    s.bias = 0.02f;
-    s.falloff_power = 1;
-    s.noise_size = 4;
-    s.seed = 1;
-    s.hemisphere = true;
-    s.blur = p == Preset::light ? BlurMode::box : BlurMode::depth;
-    s.blur_size = 4; // both blurs: a footprint of side 4, offsets -2 .. 1
-    s.blur_depth_tolerance = 0.05f;
+    s.sampling.samples = p == Preset::light ? 8 : 32;
+    s.occlusion.radius = radius;
+    s.occlusion.bias = 0.02f;
+    s.occlusion.falloff_power = 1;
+    s.sampling.noise_size = 4;
+    s.sampling.seed = 1;
+    s.sampling.hemisphere = true;
+    s.blur.mode = p == Preset::light ? BlurMode::box : BlurMode::depth;
+    s.blur.size = 4; // both blurs: a footprint of side 4, offsets -2 .. 1
+    s.blur.depth_tolerance = 0.05f;
     return s;
 }
 

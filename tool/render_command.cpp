@@ -97,24 +97,24 @@ RenderOptions parse(int argc, char** argv) {
         else if (arg == "--json")
             o.json = true;
         else if (arg == "--samples")
-            o.params.samples = parse_int(arg, a.value(arg), 1, 4096);
+            o.params.sampling.samples = parse_int(arg, a.value(arg), 1, 4096);
         else if (arg == "--radius") {
-            o.params.radius = parse_float(arg, a.value(arg), 1e-30f, 1e30f);
+            o.params.occlusion.radius = parse_float(arg, a.value(arg), 1e-30f, 1e30f);
             o.radius_set = true;
         } else if (arg == "--bias")
-            o.params.bias = parse_float(arg, a.value(arg), 0.0f, 0.999f);
+            o.params.occlusion.bias = parse_float(arg, a.value(arg), 0.0f, 0.999f);
         else if (arg == "--falloff")
-            o.params.falloff_power = parse_int(arg, a.value(arg), 0, 8);
+            o.params.occlusion.falloff_power = parse_int(arg, a.value(arg), 0, 8);
         else if (arg == "--noise")
-            o.params.noise_size = parse_int(arg, a.value(arg), 1, 64);
+            o.params.sampling.noise_size = parse_int(arg, a.value(arg), 1, 64);
         else if (arg == "--seed")
-            o.params.seed = uint64_t(parse_int(arg, a.value(arg), 0, 2147483647));
+            o.params.sampling.seed = uint64_t(parse_int(arg, a.value(arg), 0, 2147483647));
         else if (arg == "--no-hemisphere")
-            o.params.hemisphere = false;
+            o.params.sampling.hemisphere = false;
         else if (arg == "--blur")
-            o.params.blur = parse_blur_mode(a.value(arg));
+            o.params.blur.mode = parse_blur_mode(a.value(arg));
         else if (arg == "--blur-size")
-            o.params.blur_size = parse_int(arg, a.value(arg), 0, 64);
+            o.params.blur.size = parse_int(arg, a.value(arg), 0, 64);
         else if (arg == "--kernel")
             o.kernel = parse_simd_path(a.value(arg));
         else if (arg == "--check")
@@ -170,7 +170,7 @@ int render_command(int argc, char** argv) {
     if (o.width) scene.camera.width = o.width;
     if (o.height) scene.camera.height = o.height;
     validate_camera(scene.camera);
-    if (!o.radius_set) o.params.radius = default_radius(scene.mesh);
+    if (!o.radius_set) o.params.occlusion.radius = default_radius(scene.mesh);
     validate(o.params);
     const int threads = o.threads ? o.threads : hardware_threads();
     const std::string prefix = o.out.empty() ? scene.name : o.out;
@@ -213,8 +213,8 @@ int render_command(int argc, char** argv) {
                     " \"hashes\": {\"depth\": \"%s\", \"normal\": \"%s\", \"prim_id\": \"%s\", "
                     "\"ao_raw\": \"%s\", \"ao\": \"%s\"},\n \"outputs\": [",
                     json_escape(o.file).c_str(), g.width(), g.height(), scene.mesh.triangle_count(),
-                    threads, to_string(frame.path), o.params.samples, o.params.radius,
-                    o.params.bias, o.params.falloff_power, to_string(o.params.blur), o.repeat,
+                    threads, to_string(frame.path), o.params.sampling.samples, o.params.occlusion.radius,
+                    o.params.occlusion.bias, o.params.occlusion.falloff_power, to_string(o.params.blur.mode), o.repeat,
                     median(raster_ms), median(ssao_ms), median(blur_ms), median(total_ms),
                     hash_hex(h.depth).c_str(), hash_hex(h.normal).c_str(),
                     hash_hex(h.prim_id).c_str(), hash_hex(h.ao_raw).c_str(),
@@ -226,8 +226,8 @@ int render_command(int argc, char** argv) {
         std::printf("%s: %dx%d, %zu triangles, %d thread%s, kernel %s, %d samples, radius %g, "
                     "blur %s\n",
                     o.file.c_str(), g.width(), g.height(), scene.mesh.triangle_count(), threads,
-                    threads == 1 ? "" : "s", to_string(frame.path), o.params.samples,
-                    o.params.radius, to_string(o.params.blur));
+                    threads == 1 ? "" : "s", to_string(frame.path), o.params.sampling.samples,
+                    o.params.occlusion.radius, to_string(o.params.blur.mode));
         std::printf("median of %d: raster %.2f ms, ssao %.2f ms, blur %.2f ms, total %.2f ms\n",
                     o.repeat, median(raster_ms), median(ssao_ms), median(blur_ms),
                     median(total_ms));

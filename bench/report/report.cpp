@@ -177,7 +177,7 @@ FloatPlane converged(const GBuffer& g, const Projection& proj, const SsaoParams&
     std::vector<double> sum(size_t(W) * size_t(H), 0.0);
     for (int k = 0; k < seeds; ++k) {
         SsaoParams p = params;
-        p.seed = uint64_t(first_seed + k);
+        p.sampling.seed = uint64_t(first_seed + k);
         const FloatPlane ao = reference::converged_ssao(g, proj, p, hardware_threads(), samples);
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) sum[size_t(y) * W + x] += double(ao.at(x, y));
@@ -231,9 +231,9 @@ References make_references(const reference::RayTracer& tracer, const Camera& cam
     const FloatPlane conv_b =
         converged(g, proj, params, opt.converged_samples, half_seeds, 101 + half_seeds);
     const FloatPlane rt_a =
-        raytraced(tracer, camera, g, opt, params.radius, params.falloff_power, opt.rays / 2, 0);
+        raytraced(tracer, camera, g, opt, params.occlusion.radius, params.occlusion.falloff_power, opt.rays / 2, 0);
     const FloatPlane rt_b =
-        raytraced(tracer, camera, g, opt, params.radius, params.falloff_power, opt.rays / 2, 1);
+        raytraced(tracer, camera, g, opt, params.occlusion.radius, params.occlusion.falloff_power, opt.rays / 2, 1);
     References r;
     r.conv = mean_of(conv_a, conv_b);
     r.rt = mean_of(rt_a, rt_b);

@@ -44,13 +44,13 @@ int run_mc_error(const Options& opt) {
     const GBuffer g = gbuffer_for(s.scene, cam, hardware_threads());
     const Projection proj = make_projection(projection_matrix(cam));
     SsaoParams base;
-    base.radius = radius_for(s, opt.radius_fraction);
+    base.occlusion.radius = radius_for(s, opt.radius_fraction);
 
     std::string md = header(opt, "Monte Carlo error of the references");
     md += fmt("Scene %s at %dx%d, R = %.3g x diagonal = %g, foreground pixels only. Each row: "
               "two independent estimates a, b; RMSE of one = RMS(a - b) / sqrt(2); P99 column = "
               "99th percentile of |a - b| / sqrt(2) (exact for Gaussian errors).\n\n",
-              name.c_str(), w, h, opt.radius_fraction, double(base.radius));
+              name.c_str(), w, h, opt.radius_fraction, double(base.occlusion.radius));
     md += "## Ray-traced AO (scrambles 0 and 1)\n\n| variant | rays | RMSE of one | MAE of one | "
           "P99 | mean occlusion | Mrays/s | exponent vs previous row |\n"
           "|---|---|---|---|---|---|---|---|\n";
@@ -59,8 +59,8 @@ int run_mc_error(const Options& opt) {
         int prev_n = 0;
         for (int n : counts) {
             const double t0 = now_ms();
-            const FloatPlane a = raytraced(tracer, cam, g, opt, base.radius, power, n, 0);
-            const FloatPlane b = raytraced(tracer, cam, g, opt, base.radius, power, n, 1);
+            const FloatPlane a = raytraced(tracer, cam, g, opt, base.occlusion.radius, power, n, 0);
+            const FloatPlane b = raytraced(tracer, cam, g, opt, base.occlusion.radius, power, n, 1);
             const double ms = now_ms() - t0;
             const reference::ErrorStats e = reference::compare_foreground(a, b, g);
             const double rmse = e.rmse / std::sqrt(2.0);
@@ -227,7 +227,7 @@ int run_radius(const Options& opt) {
                   name.c_str());
         for (double f : opt.fractions) {
             SsaoParams base;
-            base.radius = radius_for(s, f);
+            base.occlusion.radius = radius_for(s, f);
             const References refs = make_references(tracer, cam, g, proj, opt, base);
             const FloatPlane &conv = refs.conv, &rt = refs.rt;
             const double occ = mean_occlusion(rt, g);
@@ -236,8 +236,8 @@ int run_radius(const Options& opt) {
             for (int n : opt.samples)
                 for (BlurMode b : opt.blurs) {
                     SsaoParams p = base;
-                    p.samples = n;
-                    p.blur = b;
+                    p.sampling.samples = n;
+                    p.blur.mode = b;
                     Frame fr;
                     const Timing tm = time_frames(opt.runs, opt.quiet_wait, [&]() -> const Frame& {
                         fr = render_frame(s.scene.mesh, cam, p, SimdPath::automatic, threads);
@@ -248,10 +248,10 @@ int run_radius(const Options& opt) {
                     const reference::ErrorStats er = reference::compare_foreground(fr.ao, rt, g);
                     md += fmt("| %.3g | %.4g | %d | %s | %.2f | %.4f | %.4f | %.4f | %.4f | %+.4f "
                               "| %.2f |\n",
-                              f, double(base.radius), n, to_string(b), sm + bm, occ, ec.rmse,
+                              f, double(base.occlusion.radius), n, to_string(b), sm + bm, occ, ec.rmse,
                               er.rmse, er.p99, er.bias, occ > 0 ? er.rmse / occ : 0.0);
                     csv += fmt("%s,%g,%g,%d,%s,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
-                               name.c_str(), f, double(base.radius), n, to_string(b), sm, bm, occ,
+                               name.c_str(), f, double(base.occlusion.radius), n, to_string(b), sm, bm, occ,
                                ec.rmse, ec.p99, er.rmse, er.mae, er.p99, er.bias);
                     progress("%s f=%g %d samples %s: %.2f ms, grain %.4f, accuracy %.4f",
                              name.c_str(), f, n, to_string(b), sm + bm, ec.rmse, er.rmse);

@@ -258,8 +258,8 @@ void write_plot(const Options& opt, const std::vector<Row>& rows, const std::str
 void write_strip(const Options& opt, const LoadedScene& s, const Camera& cam, const GBuffer& g,
                  const FloatPlane& conv, const FloatPlane& rt, const SsaoParams& base) {
     SsaoParams p = base;
-    p.samples = opt.preset_samples;
-    p.blur = opt.preset_blur;
+    p.sampling.samples = opt.preset_samples;
+    p.blur.mode = opt.preset_blur;
     const Frame f = render_frame(s.scene.mesh, cam, p, SimdPath::automatic, 2);
     if (hash_plane(f.gbuffer.prim_id) != hash_plane(g.prim_id))
         throw Error("strip: the G-buffer differs from the reference's");
@@ -283,12 +283,12 @@ int run_sweep(const Options& opt) {
         const LoadedScene s = load(opt, name);
         const reference::RayTracer tracer(s.scene.mesh, hardware_threads());
         SsaoParams base;
-        base.radius = radius_for(s, opt.radius_fraction);
+        base.occlusion.radius = radius_for(s, opt.radius_fraction);
         for (const auto& [w, h] : opt.sizes) {
             const Camera cam = sized(s.scene.camera, w, h);
             const GBuffer g = gbuffer_for(s.scene, cam, hardware_threads());
             const Projection proj = make_projection(projection_matrix(cam));
-            progress("%s %dx%d: references (R = %g)", name.c_str(), w, h, double(base.radius));
+            progress("%s %dx%d: references (R = %g)", name.c_str(), w, h, double(base.occlusion.radius));
             const References refs = make_references(tracer, cam, g, proj, opt, base);
             const FloatPlane &conv = refs.conv, &rt = refs.rt;
             RefError re;
@@ -305,8 +305,8 @@ int run_sweep(const Options& opt) {
                 for (int n : opt.samples)
                     for (BlurMode b : opt.blurs) {
                         SsaoParams p = base;
-                        p.samples = n;
-                        p.blur = b;
+                        p.sampling.samples = n;
+                        p.blur.mode = b;
                         Frame f;
                         const Timing tm =
                             time_frames(opt.runs, opt.quiet_wait, [&]() -> const Frame& {
@@ -360,7 +360,7 @@ int run_refs(const Options& opt) {
             const GBuffer g = gbuffer_for(s.scene, cam, hardware_threads());
             for (uint32_t scramble : {0u, 1u})
                 raytraced(tracer, cam, g, opt, radius_for(s, opt.radius_fraction),
-                          defaults.falloff_power, opt.rays / 2, scramble);
+                          defaults.occlusion.falloff_power, opt.rays / 2, scramble);
         }
     }
     return 0;
@@ -373,7 +373,7 @@ int run_strips(const Options& opt) {
         const LoadedScene s = load(opt, name);
         const reference::RayTracer tracer(s.scene.mesh, hardware_threads());
         SsaoParams base;
-        base.radius = radius_for(s, opt.radius_fraction);
+        base.occlusion.radius = radius_for(s, opt.radius_fraction);
         const Camera cam = sized(s.scene.camera, w, h);
         const GBuffer g = gbuffer_for(s.scene, cam, hardware_threads());
         const References refs =

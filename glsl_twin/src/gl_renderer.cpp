@@ -114,7 +114,7 @@ struct GlRenderer::State {
     // Kernel and noise from our C++, so both sides use the same numbers.
     void upload_sampling(const SsaoParams& params) {
         const std::vector<glm::vec3> k =
-            make_sample_kernel(params.samples, params.hemisphere, params.seed);
+            make_sample_kernel(params.sampling.samples, params.sampling.hemisphere, params.sampling.seed);
         std::vector<glm::vec4> block; // std140: a vec4 per array element
         for (const glm::vec3& v : k) block.emplace_back(v, 0.0f);
         GLuint name = 0;
@@ -124,10 +124,10 @@ struct GlRenderer::State {
         glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.size() * sizeof(glm::vec4)), block.data(),
                      GL_STATIC_DRAW);
         const std::vector<glm::vec3> n =
-            make_noise_texture(params.noise_size, params.hemisphere, params.seed);
+            make_noise_texture(params.sampling.noise_size, params.sampling.hemisphere, params.sampling.seed);
         std::vector<glm::vec4> texels; // row-major, row 0 at the bottom: glTexImage2D's order
         for (const glm::vec3& v : n) texels.emplace_back(v, 0.0f);
-        noise = make_texture(GL_RGBA32F, params.noise_size, params.noise_size, GL_RGBA, GL_FLOAT,
+        noise = make_texture(GL_RGBA32F, params.sampling.noise_size, params.sampling.noise_size, GL_RGBA, GL_FLOAT,
                              texels.data());
         check_gl("uploading the kernel and noise");
     }
@@ -166,7 +166,7 @@ struct GlRenderer::State {
     }
 
     void ssao_pass(const PassIo& in, const Projection& p, const SsaoParams& params) {
-        const GLuint program = ssao_program(params.samples);
+        const GLuint program = ssao_program(params.sampling.samples);
         set_uniform(program, "u_p00", p.p00);
         set_uniform(program, "u_p11", p.p11);
         set_uniform(program, "u_inv_p00", p.inv_p00);
@@ -174,14 +174,14 @@ struct GlRenderer::State {
         set_uniform(program, "u_inv_p32", p.inv_p32);
         set_uniform(program, "u_p22_over_p32", p.p22_over_p32);
         // The derived values exactly as compute_ao derives them (float arithmetic on the host).
-        set_uniform(program, "u_radius", params.radius);
-        set_uniform(program, "u_inv_radius", 1.0f / params.radius);
-        set_uniform(program, "u_bias_eye", params.bias * params.radius);
+        set_uniform(program, "u_radius", params.occlusion.radius);
+        set_uniform(program, "u_inv_radius", 1.0f / params.occlusion.radius);
+        set_uniform(program, "u_bias_eye", params.occlusion.bias * params.occlusion.radius);
         glProgramUniform2f(program, glGetUniformLocation(program, "u_two_over_size"),
                            2.0f / float(in.width), 2.0f / float(in.height));
-        set_uniform(program, "u_falloff_power", params.falloff_power);
-        set_uniform(program, "u_noise_size", params.noise_size);
-        set_uniform(program, "u_hemisphere", params.hemisphere ? 1 : 0);
+        set_uniform(program, "u_falloff_power", params.occlusion.falloff_power);
+        set_uniform(program, "u_noise_size", params.sampling.noise_size);
+        set_uniform(program, "u_hemisphere", params.sampling.hemisphere ? 1 : 0);
         bind_texture(0, in.depth);
         bind_texture(1, in.normal);
         bind_texture(2, noise.get());
@@ -195,12 +195,12 @@ struct GlRenderer::State {
                      const SsaoParams& params) {
         const GLuint program = blur.get();
         // The footprint of blur_ao: even sizes take one more tap on the negative side.
-        const int size = params.blur_size > 0 ? params.blur_size : params.noise_size;
+        const int size = params.blur.size > 0 ? params.blur.size : params.sampling.noise_size;
         const int lo = -(size / 2), hi = lo + size - 1;
         set_uniform(program, "u_lo", lo);
         set_uniform(program, "u_hi", hi);
-        set_uniform(program, "u_depth_aware", params.blur == BlurMode::depth ? 1 : 0);
-        set_uniform(program, "u_tolerance", params.blur_depth_tolerance);
+        set_uniform(program, "u_depth_aware", params.blur.mode == BlurMode::depth ? 1 : 0);
+        set_uniform(program, "u_tolerance", params.blur.depth_tolerance);
         set_uniform(program, "u_inv_p32", p.inv_p32);
         set_uniform(program, "u_p22_over_p32", p.p22_over_p32);
         const GLint axis = glGetUniformLocation(program, "u_axis");
@@ -225,7 +225,7 @@ struct GlRenderer::State {
         const Projection p = make_projection(projection);
         ensure_targets(camera.width, camera.height);
         upload_sampling(params);
-        ssao_program(params.samples); // compiled outside the timed passes
+        ssao_program(params.sampling.samples); // compiled outside the timed passes
         return p;
     }
 
@@ -241,7 +241,7 @@ struct GlRenderer::State {
         ssao_pass(io, p, params);
         glFinish();
         const double t2 = now_ms();
-        if (params.blur != BlurMode::none) blur_passes(t.ao_raw.get(), io, p, params);
+        if (params.blur.mode != BlurMode::none) blur_passes(t.ao_raw.get(), io, p, params);
         glFinish();
         const double t3 = now_ms();
         ms.gbuffer_ms = t1 - t0;
@@ -358,7 +358,7 @@ GlFrame GlRenderer::render(const Camera& camera, const SsaoParams& params) {
     read_plane(s.t.gbuffer.get(), GL_COLOR_ATTACHMENT1, GL_RED_INTEGER, GL_UNSIGNED_INT,
                f.gbuffer.prim_id);
     read_plane(s.t.ao_raw_fb.get(), GL_COLOR_ATTACHMENT0, GL_RED, GL_FLOAT, f.ao_raw);
-    if (params.blur != BlurMode::none)
+    if (params.blur.mode != BlurMode::none)
         read_plane(s.t.ao_fb.get(), GL_COLOR_ATTACHMENT0, GL_RED, GL_FLOAT, f.ao);
     else
         for (int y = 0; y < h; ++y)
@@ -412,7 +412,7 @@ FloatPlane GlRenderer::blur_ao(const FloatPlane& ao, const GBuffer& g, const Pro
     s.upload_gbuffer(g, depth, normal);
     s.ensure_targets(g.width(), g.height());
     FloatPlane out(g.width(), g.height());
-    if (params.blur == BlurMode::none) {
+    if (params.blur.mode == BlurMode::none) {
         for (int y = 0; y < g.height(); ++y)
             std::memcpy(out.row(y), ao.row(y), sizeof(float) * size_t(g.width()));
         return out;

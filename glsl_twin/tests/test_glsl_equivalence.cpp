@@ -67,7 +67,7 @@ TEST_CASE("glsl: whole frame within measured bounds on every shared mesh, 1280x7
     for (const char* stem : {"sponza", "bun_zipper", "CornellBox-Original", "ogre", "teapot"}) {
         const Scene s = load_scene(shared_view(stem));
         SsaoParams p;
-        p.radius = default_radius(s.mesh);
+        p.occlusion.radius = default_radius(s.mesh);
         const Camera cam = sized(s.camera, 1280, 720);
         check_within(stem, measure_twin(renderer(), s.mesh, cam, p, 2), TwinBounds{});
     }
@@ -76,10 +76,10 @@ TEST_CASE("glsl: whole frame within measured bounds on every shared mesh, 1280x7
 TEST_CASE("glsl: depth-aware blur, sphere kernel, whole frame within bounds", "[glsl]") {
     const Scene s = load_scene(shared_view("teapot"));
     SsaoParams p;
-    p.radius = default_radius(s.mesh);
-    p.hemisphere = false;
-    p.blur = BlurMode::depth;
-    p.samples = 24;
+    p.occlusion.radius = default_radius(s.mesh);
+    p.sampling.hemisphere = false;
+    p.blur.mode = BlurMode::depth;
+    p.sampling.samples = 24;
     check_within("teapot, depth blur, sphere",
                  measure_twin(renderer(), s.mesh, sized(s.camera, 640, 360), p, 2), TwinBounds{});
 }
@@ -88,7 +88,7 @@ TEST_CASE("glsl: meshes without normals: the geometry stage's face normals", "[g
     Scene s = load_scene(shared_view("teapot"));
     s.mesh.normals.clear(); // the rasterizer then writes face normals, the twin its flat variant
     SsaoParams p;
-    p.radius = default_radius(s.mesh);
+    p.occlusion.radius = default_radius(s.mesh);
     const TwinMeasurement m = measure_twin(renderer(), s.mesh, sized(s.camera, 640, 360), p, 2);
     check_within("teapot, flat", m, TwinBounds{});
     // A face normal is one value per triangle on both sides; the two differ only as far as the
@@ -121,7 +121,7 @@ TEST_CASE("glsl: fill rule on edges through pixel centres", "[glsl]") {
         return glm::vec3(xw / 4.0f - 1.0f, yw / 4.0f - 1.0f, -1.0f);
     };
     SsaoParams p;
-    p.radius = 0.1f;
+    p.occlusion.radius = 0.1f;
     struct Probe {
         bool horizontal;
         Mesh mesh;

@@ -21,13 +21,13 @@ struct Case {
 
 SsaoParams with(int samples, float radius, bool hemisphere, int falloff, int noise, float bias) {
     SsaoParams p;
-    p.samples = samples;
-    p.radius = radius;
-    p.hemisphere = hemisphere;
-    p.falloff_power = falloff;
-    p.noise_size = noise;
-    p.bias = bias;
-    p.blur = BlurMode::none;
+    p.sampling.samples = samples;
+    p.occlusion.radius = radius;
+    p.sampling.hemisphere = hemisphere;
+    p.occlusion.falloff_power = falloff;
+    p.sampling.noise_size = noise;
+    p.occlusion.bias = bias;
+    p.blur.mode = BlurMode::none;
     return p;
 }
 
@@ -60,7 +60,7 @@ TEST_CASE("glsl: SSAO shader on our G-buffer is bit-identical to compute_ao", "[
         const OurGBuffer ours = our_gbuffer(s->mesh, cam);
         for (const Case& c : cases) {
             SsaoParams p = c.params;
-            if (s == &cornell && p.radius == rt) p.radius = rc * (p.radius / rt);
+            if (s == &cornell && p.occlusion.radius == rt) p.occlusion.radius = rc * (p.occlusion.radius / rt);
             const FloatPlane cpu = compute_ao(ours.g, ours.proj, p, SimdPath::scalar, 1);
             const FloatPlane gl = renderer().compute_ao(ours.g, ours.proj, p);
             const DiffStats d = diff_stats(cpu, gl);
@@ -75,7 +75,7 @@ TEST_CASE("glsl: blur shaders on our AO are bit-identical to blur_ao", "[glsl]")
     const Camera cam = sized(s.camera, 317, 179);
     const OurGBuffer ours = our_gbuffer(s.mesh, cam);
     SsaoParams p;
-    p.radius = default_radius(s.mesh);
+    p.occlusion.radius = default_radius(s.mesh);
     const FloatPlane raw = compute_ao(ours.g, ours.proj, p, SimdPath::automatic, 2);
     struct Blur {
         BlurMode mode;
@@ -91,10 +91,10 @@ TEST_CASE("glsl: blur shaders on our AO are bit-identical to blur_ao", "[glsl]")
                           {BlurMode::depth, 3, 4, 1e-4f},  {BlurMode::depth, 8, 4, 0.5f},
                           {BlurMode::depth, 0, 7, 100.0f}, {BlurMode::none, 0, 4, 0.05f}};
     for (const Blur& b : blurs) {
-        p.blur = b.mode;
-        p.blur_size = b.size;
-        p.noise_size = b.noise;
-        p.blur_depth_tolerance = b.tolerance;
+        p.blur.mode = b.mode;
+        p.blur.size = b.size;
+        p.sampling.noise_size = b.noise;
+        p.blur.depth_tolerance = b.tolerance;
         const FloatPlane cpu = blur_ao(raw, ours.g, ours.proj, p, SimdPath::scalar, 1);
         const FloatPlane gl = renderer().blur_ao(raw, ours.g, ours.proj, p);
         const DiffStats d = diff_stats(cpu, gl);
@@ -107,7 +107,7 @@ TEST_CASE("glsl: blur shaders on our AO are bit-identical to blur_ao", "[glsl]")
 TEST_CASE("glsl: tiny and odd image sizes render and match", "[glsl]") {
     const Scene s = load_scene(shared_view("teapot"));
     SsaoParams p;
-    p.radius = default_radius(s.mesh);
+    p.occlusion.radius = default_radius(s.mesh);
     renderer().set_mesh(s.mesh);
     for (const auto& wh : {std::make_pair(1, 1), std::make_pair(1, 9), std::make_pair(7, 3),
                            std::make_pair(65, 33)}) {
@@ -145,9 +145,9 @@ TEST_CASE("glsl: bad input is a clear error", "[glsl]") {
     cam.fovy_deg = 0.0f;
     CHECK_THROWS_AS(r.render(cam, p), Error);
     cam.fovy_deg = 60.0f;
-    p.samples = 0;
+    p.sampling.samples = 0;
     CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("samples"));
-    p.samples = 16;
+    p.sampling.samples = 16;
 
     GBuffer g;
     g.depth = FloatPlane(8, 8, 1.0f);

@@ -16,24 +16,24 @@ bool parse_frame_option(ssao::cli::Args& a, const std::string& arg, FrameOptions
     else if (arg == "--height")
         o.height = parse_int(arg, a.value(arg), 1, 65536);
     else if (arg == "--samples")
-        o.params.samples = parse_int(arg, a.value(arg), 1, 4096);
+        o.params.sampling.samples = parse_int(arg, a.value(arg), 1, 4096);
     else if (arg == "--radius") {
-        o.params.radius = parse_float(arg, a.value(arg), 1e-30f, 1e30f);
+        o.params.occlusion.radius = parse_float(arg, a.value(arg), 1e-30f, 1e30f);
         o.radius_set = true;
     } else if (arg == "--bias")
-        o.params.bias = parse_float(arg, a.value(arg), 0.0f, 0.999f);
+        o.params.occlusion.bias = parse_float(arg, a.value(arg), 0.0f, 0.999f);
     else if (arg == "--falloff")
-        o.params.falloff_power = parse_int(arg, a.value(arg), 0, 8);
+        o.params.occlusion.falloff_power = parse_int(arg, a.value(arg), 0, 8);
     else if (arg == "--noise")
-        o.params.noise_size = parse_int(arg, a.value(arg), 1, 64);
+        o.params.sampling.noise_size = parse_int(arg, a.value(arg), 1, 64);
     else if (arg == "--seed")
-        o.params.seed = uint64_t(parse_int(arg, a.value(arg), 0, 2147483647));
+        o.params.sampling.seed = uint64_t(parse_int(arg, a.value(arg), 0, 2147483647));
     else if (arg == "--no-hemisphere")
-        o.params.hemisphere = false;
+        o.params.sampling.hemisphere = false;
     else if (arg == "--blur")
-        o.params.blur = parse_blur_mode(a.value(arg));
+        o.params.blur.mode = parse_blur_mode(a.value(arg));
     else if (arg == "--blur-size")
-        o.params.blur_size = parse_int(arg, a.value(arg), 0, 64);
+        o.params.blur.size = parse_int(arg, a.value(arg), 0, 64);
     else
         return false;
     return true;
@@ -64,7 +64,7 @@ Camera frame_camera(const Scene& scene, const FrameOptions& o) {
 
 SsaoParams frame_params(const Scene& scene, const FrameOptions& o) {
     SsaoParams p = o.params;
-    if (!o.radius_set) p.radius = default_radius(scene.mesh);
+    if (!o.radius_set) p.occlusion.radius = default_radius(scene.mesh);
     validate(p);
     return p;
 }

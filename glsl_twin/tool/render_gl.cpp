@@ -101,8 +101,8 @@ int render_command(int argc, char** argv) {
     io::write_exr(prefix + ".ao.exr", ao, 1);
     io::write_png_grey(prefix + ".ao.png", f.ao);
     std::printf("%s: %dx%d, %zu triangles, %d samples, radius %g, blur %s\n", o.file.c_str(),
-                camera.width, camera.height, scene.mesh.triangle_count(), params.samples,
-                params.radius, to_string(params.blur));
+                camera.width, camera.height, scene.mesh.triangle_count(), params.sampling.samples,
+                params.occlusion.radius, to_string(params.blur.mode));
     std::printf(
         "median of %d (first run includes shader compilation): G-buffer %.2f ms, ssao %.2f ms, "
         "blur %.2f ms, total %.2f ms\n",

@@ -12,8 +12,8 @@ FloatPlane converged_ssao(const GBuffer& gbuffer, const Projection& projection, 
     if (samples < kConvergedSamples || samples > 4096)
         throw Error("converged SSAO needs " + std::to_string(kConvergedSamples) +
                     "..4096 samples, got " + std::to_string(samples));
-    params.samples = samples;
-    params.blur = BlurMode::none; // the limit of the estimator itself, not of a filter
+    params.sampling.samples = samples;
+    params.blur.mode = BlurMode::none; // the limit of the estimator itself, not of a filter
     // The scalar path is the oracle and every SIMD path matches it bit for bit: take the fastest.
     return compute_ao(gbuffer, projection, params, SimdPath::automatic, threads);
 }

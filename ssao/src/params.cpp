@@ -1,6 +1,7 @@
 #include "ssao/ao/params.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "ssao/core/error.h"
@@ -8,27 +9,50 @@
 namespace ssao {
 
 namespace {
-[[noreturn]] void bad(const std::string& name, const std::string& value, const char* range) {
-    throw Error("SSAO parameter " + name + " = " + value + " is out of range (" + range + ")");
+[[noreturn]] void bad(const char* name, const std::string& value, const char* range) {
+    throw Error(std::string("SSAO parameter ") + name + " = " + value + " is out of range (" +
+                range + ")");
 }
+
+std::string text(float v) { // shortest form that reads back as the same float
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", double(v));
+    return buf;
+}
+std::string text(int v) { return std::to_string(v); }
 } // namespace
 
 void validate(const SsaoParams& p) {
-    if (p.samples < 1 || p.samples > 4096) bad("samples", std::to_string(p.samples), "1..4096");
-    if (!std::isfinite(p.radius) || !(p.radius > 0.0f) || p.radius > 1e30f)
-        bad("radius", std::to_string(p.radius), "finite, > 0");
-    if (!std::isfinite(p.bias) || p.bias < 0.0f || p.bias >= 1.0f)
-        bad("bias", std::to_string(p.bias), "0 <= bias < 1, a fraction of the radius");
-    if (p.falloff_power < 0 || p.falloff_power > 8)
-        bad("falloff_power", std::to_string(p.falloff_power), "0..8");
-    if (p.noise_size < 1 || p.noise_size > 64)
-        bad("noise_size", std::to_string(p.noise_size), "1..64");
-    if (p.blur_size < 0 || p.blur_size > 64) bad("blur_size", std::to_string(p.blur_size), "0..64");
-    if (!std::isfinite(p.blur_depth_tolerance) || !(p.blur_depth_tolerance > 0.0f) ||
-        p.blur_depth_tolerance > 1e6f)
-        bad("blur_depth_tolerance", std::to_string(p.blur_depth_tolerance), "finite, > 0");
-    if (p.blur != BlurMode::none && p.blur != BlurMode::box && p.blur != BlurMode::depth)
-        bad("blur", std::to_string(int(p.blur)), "none, box or depth");
+    if (p.method != AoMethod::seed) bad("method", text(int(p.method)), "seed");
+    const OcclusionParams& o = p.occlusion;
+    if (!std::isfinite(o.radius) || !(o.radius > 0.0f) || o.radius > 1e30f)
+        bad("radius", text(o.radius), "finite, 0 < radius <= 1e30");
+    if (!std::isfinite(o.bias) || o.bias < 0.0f || o.bias >= 1.0f)
+        bad("bias", text(o.bias), "0 <= bias < 1, a fraction of the radius");
+    if (o.falloff_power < 0 || o.falloff_power > 8)
+        bad("falloff_power", text(o.falloff_power), "0..8");
+    const SeedSampling& s = p.sampling;
+    if (s.samples < 1 || s.samples > 4096) bad("samples", text(s.samples), "1..4096");
+    if (s.noise_size < 1 || s.noise_size > 64) bad("noise_size", text(s.noise_size), "1..64");
+    const BlurParams& b = p.blur;
+    if (b.mode != BlurMode::none && b.mode != BlurMode::box && b.mode != BlurMode::depth)
+        bad("blur", text(int(b.mode)), "none, box or depth");
+    if (b.size < 0 || b.size > 64) bad("blur_size", text(b.size), "0..64");
+    if (!std::isfinite(b.depth_tolerance) || !(b.depth_tolerance > 0.0f) ||
+        b.depth_tolerance > 1e6f)
+        bad("blur_depth_tolerance", text(b.depth_tolerance), "finite, 0 < tolerance <= 1e6");
+}
+
+int blur_footprint(const SsaoParams& p) {
+    return p.blur.size > 0 ? p.blur.size : p.sampling.noise_size;
+}
+
+const char* to_string(AoMethod method) {
+    switch (method) {
+    case AoMethod::seed:
+        return "seed";
+    }
+    return "?";
 }
 
 const char* to_string(BlurMode mode) {
@@ -41,6 +65,12 @@ const char* to_string(BlurMode mode) {
         return "depth";
     }
     return "?";
+}
+
+AoMethod parse_ao_method(const std::string& text) {
+    for (AoMethod m : {AoMethod::seed})
+        if (text == to_string(m)) return m;
+    throw Error("unknown method '" + text + "' (expected seed)");
 }
 
 BlurMode parse_blur_mode(const std::string& text) {

@@ -5,32 +5,25 @@
 #include <string>
 #include <vector>
 
-#include "kernel_abi.h"
-#include "ssao/ao/sampling.h"
+#include "methods.h"
 #include "ssao/core/parallel.h"
 
 namespace ssao {
 
 namespace {
-constexpr int kRowGrain = 4;
 // Rows per band of the blur (at least): its slab (band + halo rows) and its input rows stay in L2.
 constexpr int kBlurBand = 32;
 
-struct Kernels {
-    detail::AoRowsFn ao;
-    detail::BlurRowsFn blur_h, blur_v;
-};
-
-Kernels kernels_for(SimdPath path) {
+const detail::PathFunctions& path_functions(SimdPath path) {
     switch (resolve_simd_path(path)) {
     case SimdPath::sse41:
-        return {detail::ao_rows_sse41, detail::blur_h_sse41, detail::blur_v_sse41};
+        return detail::kSse41Functions;
     case SimdPath::avx2:
-        return {detail::ao_rows_avx2, detail::blur_h_avx2, detail::blur_v_avx2};
+        return detail::kAvx2Functions;
     case SimdPath::avx512:
-        return {detail::ao_rows_avx512, detail::blur_h_avx512, detail::blur_v_avx512};
+        return detail::kAvx512Functions;
     default:
-        return {detail::ao_rows_scalar, detail::blur_h_scalar, detail::blur_v_scalar};
+        return detail::kScalarFunctions;
     }
 }
 
@@ -84,21 +77,13 @@ FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& pro
     return out;
 }
 
-void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& params, SimdPath path,
-                int threads, FloatPlane& out, SsaoWorkspace& ws) {
-    validate(params);
-    check_gbuffer(g, "compute_ao");
-    const Kernels k = kernels_for(path);
-    const std::vector<glm::vec3> kernel =
-        make_sample_kernel(params.samples, params.hemisphere, params.seed);
-    const std::vector<glm::vec3> noise =
-        make_noise_texture(params.noise_size, params.hemisphere, params.seed);
-    std::vector<float> kx, ky, kz, rx, ry, rz;
-    for (const glm::vec3& v : kernel) kx.push_back(v.x), ky.push_back(v.y), kz.push_back(v.z);
-    for (const glm::vec3& v : noise) rx.push_back(v.x), ry.push_back(v.y), rz.push_back(v.z);
+float eye_distance(const Projection& p, float window_depth) {
+    return detail::eye_w_at_ndc_depth(window_depth * 2.0f - 1.0f, p.inv_p32, p.p22_over_p32);
+}
 
-    out.resize(g.width(), g.height());
-    FloatPlane& eye_inv_w = ws.eye_inv_w;
+void prepare_view_space(const GBuffer& g, const Projection& proj, int threads, ViewSpace& view) {
+    check_gbuffer(g, "prepare_view_space");
+    FloatPlane& eye_inv_w = view.eye_inv_w;
     eye_inv_w.resize(g.width(), g.height());
     // Row padding included: the SIMD kernels may load (never use) lanes past the width.
     const size_t stride = eye_inv_w.stride();
@@ -106,65 +91,30 @@ void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& para
         for (int y = y0; y < y1; ++y) {
             const float* d = g.depth.row(y);
             float* e = eye_inv_w.row(y);
-            for (int x = 0; x < g.width(); ++x)
-                e[x] = 1.0f / ((d[x] * 2.0f - 1.0f) * proj.inv_p32 + proj.p22_over_p32);
+            for (int x = 0; x < g.width(); ++x) e[x] = eye_distance(proj, d[x]);
             for (size_t x = size_t(g.width()); x < stride; ++x) e[x] = 1.0f;
         }
     });
-    // AoJob::noise_rows, padding included (the kernels index it with the G-buffer's stride).
-    const size_t ns = size_t(params.noise_size), g_stride = g.depth.stride();
-    std::vector<float>& noise_rows = ws.noise_rows;
-    noise_rows.resize(3 * ns * g_stride);
-    for (size_t r = 0; r < ns; ++r) {
-        float* row = noise_rows.data() + 3 * r * g_stride;
-        for (size_t x = 0; x < g_stride; ++x) {
-            const size_t at = r * ns + x % ns;
-            row[x] = rx[at];
-            row[g_stride + x] = ry[at];
-            row[2 * g_stride + x] = rz[at];
-        }
-    }
-    // AoJob::ndc_x_inv_p00, padding included, in the reference's order of operations.
-    std::vector<float>& ndc_x_inv_p00 = ws.ndc_x_inv_p00;
-    ndc_x_inv_p00.resize(g_stride);
-    for (size_t x = 0; x < g_stride; ++x) {
+    std::vector<float>& ndc_x_inv_p00 = view.ndc_x_inv_p00;
+    ndc_x_inv_p00.resize(g.depth.stride());
+    for (size_t x = 0; x < ndc_x_inv_p00.size(); ++x) {
         const float u = (float(x) + 0.5f) / float(g.width());
         ndc_x_inv_p00[x] = (u * 2.0f - 1.0f) * proj.inv_p00;
     }
-    detail::AoJob j;
-    j.depth = g.depth.data();
-    j.nx = g.nx.data();
-    j.ny = g.ny.data();
-    j.nz = g.nz.data();
-    j.stride = g_stride;
-    j.width = g.width();
-    j.height = g.height();
-    j.eye_inv_w = eye_inv_w.data();
-    j.out = out.data();
-    j.two_over_width = 2.0f / float(j.width);
-    j.two_over_height = 2.0f / float(j.height);
-    j.kx = kx.data();
-    j.ky = ky.data();
-    j.kz = kz.data();
-    j.samples = params.samples;
-    j.rx = rx.data();
-    j.ry = ry.data();
-    j.rz = rz.data();
-    j.noise_size = params.noise_size;
-    j.noise_rows = noise_rows.data();
-    j.ndc_x_inv_p00 = ndc_x_inv_p00.data();
-    j.hemisphere = params.hemisphere;
-    j.p00 = proj.p00;
-    j.p11 = proj.p11;
-    j.inv_p00 = proj.inv_p00;
-    j.inv_p11 = proj.inv_p11;
-    j.inv_p32 = proj.inv_p32;
-    j.p22_over_p32 = proj.p22_over_p32;
-    j.radius = params.radius;
-    j.inv_radius = 1.0f / params.radius;
-    j.bias_eye = params.bias * params.radius;
-    j.falloff_power = params.falloff_power;
-    parallel_chunks(threads, j.height, kRowGrain, [&](int y0, int y1) { k.ao(j, y0, y1); });
+}
+
+void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& params, SimdPath path,
+                int threads, FloatPlane& out, SsaoWorkspace& ws) {
+    validate(params);
+    check_gbuffer(g, "compute_ao");
+    const detail::PathFunctions& functions = path_functions(path);
+    prepare_view_space(g, proj, threads, ws.view);
+    const detail::MethodInputs in{g, proj, ws.view, params, functions, threads};
+    switch (params.method) {
+    case AoMethod::seed:
+        detail::run_seed_method(in, out, ws);
+        return;
+    }
 }
 
 void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
@@ -176,42 +126,40 @@ void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
         throw Error("blur_ao: AO and G-buffer sizes differ");
     const int W = g.width(), H = g.height();
     out.resize(W, H);
-    if (params.blur == BlurMode::none) {
+    if (params.blur.mode == BlurMode::none) {
         for (int y = 0; y < H; ++y) std::copy(ao.row(y), ao.row(y) + ao.stride(), out.row(y));
         return;
     }
-    const Kernels k = kernels_for(path);
-    const int size = params.blur_size > 0 ? params.blur_size : params.noise_size;
+    const detail::PathFunctions& k = path_functions(path);
+    const int size = blur_footprint(params);
     // Even sizes take one more tap on the negative side: offsets -2..1 for the 4x4 noise tile.
     const int lo = -(size / 2), hi = lo + size - 1;
 
     // Eye distance -z_eye for the depth test of the depth-aware blur; +inf marks background.
-    FloatPlane& eye_distance = ws.eye_distance;
-    eye_distance.resize(W, H);
-    const bool depth_aware = params.blur == BlurMode::depth;
-    const size_t stride = eye_distance.stride();
+    FloatPlane& distance = ws.eye_distance;
+    distance.resize(W, H);
+    const bool depth_aware = params.blur.mode == BlurMode::depth;
+    const size_t stride = distance.stride();
     if (depth_aware) {
         parallel_chunks(threads, H, 16, [&](int y0, int y1) {
             for (int y = y0; y < y1; ++y) {
                 const float* d = g.depth.row(y);
-                float* e = eye_distance.row(y);
+                float* e = distance.row(y);
                 for (int x = 0; x < W; ++x)
-                    e[x] = d[x] < 1.0f
-                               ? 1.0f / ((d[x] * 2.0f - 1.0f) * proj.inv_p32 + proj.p22_over_p32)
-                               : __builtin_inff();
+                    e[x] = d[x] < 1.0f ? eye_distance(proj, d[x]) : __builtin_inff();
                 for (size_t x = size_t(W); x < stride; ++x) e[x] = __builtin_inff();
             }
         });
     }
     detail::BlurJob j{};
-    j.depth = eye_distance.data();
+    j.depth = distance.data();
     j.stride = ao.stride();
     j.width = W;
     j.height = H;
     j.lo = lo;
     j.hi = hi;
     j.depth_aware = depth_aware;
-    j.tolerance = params.blur_depth_tolerance;
+    j.tolerance = params.blur.depth_tolerance;
     // Both passes band by band: the horizontal pass writes the rows a band's vertical pass reads
     // (the band plus hi - lo halo rows) into the band's own slab of `tmp`, where the vertical pass
     // finds them still in cache; the whole-image intermediate never goes through memory. Halo rows

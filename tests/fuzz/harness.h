@@ -208,17 +208,17 @@ inline std::string raster_one_input(const uint8_t* data, size_t size) {
     }
 
     SsaoParams p;
-    p.samples = 1 + in.u8() % 24;
-    p.radius = in.number();
-    p.bias = float(in.u8() % 100) / 100.0f;
-    p.falloff_power = in.u8() % 9;
-    p.noise_size = 1 + in.u8() % 6;
-    p.seed = in.u16();
+    p.sampling.samples = 1 + in.u8() % 24;
+    p.occlusion.radius = in.number();
+    p.occlusion.bias = float(in.u8() % 100) / 100.0f;
+    p.occlusion.falloff_power = in.u8() % 9;
+    p.sampling.noise_size = 1 + in.u8() % 6;
+    p.sampling.seed = in.u16();
     const uint8_t pf = in.u8();
-    p.hemisphere = !(pf & 1);
-    p.blur = pf & 2 ? BlurMode::depth : (pf & 4 ? BlurMode::none : BlurMode::box);
-    p.blur_size = (pf >> 3) % 7;
-    p.blur_depth_tolerance = 0.01f + float(in.u8()) / 64.0f;
+    p.sampling.hemisphere = !(pf & 1);
+    p.blur.mode = pf & 2 ? BlurMode::depth : (pf & 4 ? BlurMode::none : BlurMode::box);
+    p.blur.size = (pf >> 3) % 7;
+    p.blur.depth_tolerance = 0.01f + float(in.u8()) / 64.0f;
 
     Mesh mesh;
     const int nv = 3 + in.u8() % 30;

@@ -50,10 +50,13 @@ struct Case {
 SsaoParams pin(int samples, float radius, float bias, int falloff_power, int noise_size,
                uint64_t seed, bool hemisphere, int blur_size, float blur_depth_tolerance) {
     SsaoParams p;
-    // A structured binding names every field: when SsaoParams gains or loses one, this stops
+    // Structured bindings name every field: when a parameter group gains or loses one, this stops
     // compiling, so that no new parameter can enter the goldens at a default nobody chose here.
-    auto& [p_samples, p_radius, p_bias, p_falloff, p_noise, p_seed, p_hemisphere, p_blur,
-           p_blur_size, p_tolerance] = p;
+    auto& [p_method, p_occlusion, p_sampling, p_blur] = p;
+    auto& [p_radius, p_bias, p_falloff] = p_occlusion;
+    auto& [p_samples, p_noise, p_seed, p_hemisphere] = p_sampling;
+    auto& [p_blur_mode, p_blur_size, p_tolerance] = p_blur;
+    p_method = AoMethod::seed;
     p_samples = samples;
     p_radius = radius;
     p_bias = bias;
@@ -61,7 +64,7 @@ SsaoParams pin(int samples, float radius, float bias, int falloff_power, int noi
     p_noise = noise_size;
     p_seed = seed;
     p_hemisphere = hemisphere;
-    p_blur = BlurMode::box;
+    p_blur_mode = BlurMode::box;
     p_blur_size = blur_size;
     p_tolerance = blur_depth_tolerance;
     return p;
@@ -113,9 +116,9 @@ std::string params_text(const SsaoParams& p) {
     std::snprintf(buf, sizeof buf,
                   "samples=%d radius=%.9g bias=%.9g falloff_power=%d noise_size=%d seed=%llu "
                   "hemisphere=%s blur_size=%d blur_depth_tolerance=%.9g",
-                  p.samples, double(p.radius), double(p.bias), p.falloff_power, p.noise_size,
-                  (unsigned long long)p.seed, p.hemisphere ? "true" : "false", p.blur_size,
-                  double(p.blur_depth_tolerance));
+                  p.sampling.samples, double(p.occlusion.radius), double(p.occlusion.bias), p.occlusion.falloff_power, p.sampling.noise_size,
+                  (unsigned long long)p.sampling.seed, p.sampling.hemisphere ? "true" : "false", p.blur.size,
+                  double(p.blur.depth_tolerance));
     return buf;
 }
 
@@ -187,7 +190,7 @@ void render_into(const Scene& scene, const Case& c, const Cell& cell, Render& r,
     select_raster_isa(cell.raster);
     render_frame(scene.mesh, r.camera, c.params, cell.kernel, cell.threads, r.frame, workspace);
     SsaoParams depth_blur = c.params;
-    depth_blur.blur = BlurMode::depth;
+    depth_blur.blur.mode = BlurMode::depth;
     blur_ao(r.frame.ao_raw, r.frame.gbuffer, make_projection(projection_matrix(r.camera)),
             depth_blur, r.frame.path, cell.threads, r.ao_depth, workspace);
 }

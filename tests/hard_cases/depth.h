@@ -144,9 +144,9 @@ inline Case depth_precision_ao() {
             const glm::dvec3 u(20 * D, 0, 0), v(0, 20 * D * cs.x, -20 * D * cs.y);
             const Mesh m = quad(glm::vec3(-u - v), glm::vec3(u - v), glm::vec3(u + v), glm::vec3(-u + v));
             SsaoParams p;
-            p.radius = float(0.05 * D);
-            p.samples = 16;
-            p.blur = BlurMode::none;
+            p.occlusion.radius = float(0.05 * D);
+            p.sampling.samples = 16;
+            p.blur.mode = BlurMode::none;
             const glm::mat4 P = projection_matrix(cam);
             const GBuffer g = rasterize(m, view_matrix(cam), P, raster_params(W, H));
             const FloatPlane ao = compute_ao(g, make_projection(P), p, SimdPath::automatic, 1);

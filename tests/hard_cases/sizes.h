@@ -46,7 +46,7 @@ inline Case odd_sizes() {
             for (int x = 0; x < cam.width; ++x)
                 out_of_range += !(ref.at(x, y) >= 0.0f && ref.at(x, y) <= 1.0f);
         for (const BlurMode b : {BlurMode::box, BlurMode::depth}) {
-            p.blur = b;
+            p.blur.mode = b;
             const FloatPlane ref_blur = blur_ao(ref, g, proj, p, SimdPath::scalar, 1);
             for (SimdPath k : paths)
                 for (int threads : {1, 2, 3}) {
@@ -140,7 +140,7 @@ inline Case size_8k() {
         fmt(exr_staging) + " B: " + fmt(budget) + " B/px = " + fmt(budget * px / 1048576.0) +
         " MiB at 7680 x 4320. Measured: `ssao render` of "
         "the default scene (2 threads, " +
-        std::to_string(SsaoParams{}.samples) + " samples, box blur, six output files) peaked at " +
+        std::to_string(SsaoParams{}.sampling.samples) + " samples, box blur, six output files) peaked at " +
         fmt(r.max_rss_mib) + " MiB RSS (" + fmt(rss_per_px) + " B/px) in " + fmt(r.seconds) +
         " s (raster " + fmt(raster_ms) + " ms, SSAO " + fmt(ssao_ms) + " ms, blur " + fmt(blur_ms) +
         " ms; the rest is writing the images). A 16384 x 16384 frame (2^28 pixels, the largest "

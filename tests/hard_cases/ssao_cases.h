@@ -22,9 +22,9 @@ inline Render render_scene(const Mesh& m, const Camera& cam) {
 
 inline SsaoParams ao_params(float radius, int samples = 16, BlurMode blur = BlurMode::none) {
     SsaoParams p;
-    p.radius = radius;
-    p.samples = samples;
-    p.blur = blur;
+    p.occlusion.radius = radius;
+    p.sampling.samples = samples;
+    p.blur.mode = blur;
     return p;
 }
 
@@ -363,7 +363,7 @@ inline Case samples_near_eye() {
         size_t fg = 0;
         for (const bool hemisphere : {true, false}) {
             SsaoParams p = ao_params(s.radius, 32);
-            p.hemisphere = hemisphere;
+            p.sampling.hemisphere = hemisphere;
             const FloatPlane ref = compute_ao(r.g, r.proj, p, SimdPath::scalar, 1);
             for (int y = 0; y < H; ++y)
                 for (int x = 0; x < W; ++x) {

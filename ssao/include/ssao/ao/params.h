@@ -1,4 +1,5 @@
-// Every parameter of the SSAO estimator and its blur, in one place.
+// Every parameter of the AO methods and their blur, grouped by meaning: what every method shares,
+// what one method alone reads, the blur, and the method selector.
 #pragma once
 
 #include <cstdint>
@@ -6,15 +7,15 @@
 
 namespace ssao {
 
+// The estimators. `seed`: the GLSL shader of the seed text, reproduced exactly.
+enum class AoMethod { seed };
 enum class BlurMode { none, box, depth };
 
 // Defaults are documented here and in README.md ("The algorithm"). Golden tests and benchmarks set
 // every field explicitly, so a change of default never changes their expectations.
-struct SsaoParams {
-    // N kernel vectors per pixel, 1..4096. The default preset (8 samples, box blur, radius 3% of
-    // the bounding-box diagonal) is the point of the measured speed/error front chosen for
-    // interactive use: bench/results/README.md.
-    int samples = 8;
+
+// What every method shares: the occlusion it estimates.
+struct OcclusionParams {
     // Eye-space sampling radius R in scene units, > 0 (the tool's default: ssao::default_radius).
     float radius = 0.5f;
     // Occluded only if the occluder is in front of the sample, and (with normals) above the
@@ -22,24 +23,48 @@ struct SsaoParams {
     float bias = 0.02f;
     // Occluder weight (1 - d / R)^p for d < R, 0 beyond; p in 0..8 (0 = binary).
     int falloff_power = 1;
+};
+
+// The seed method's sampling: a kernel of points around F, randomised by a tiled noise texture.
+struct SeedSampling {
+    // N kernel vectors per pixel, 1..4096. The default preset (8 samples, box blur, radius 3% of
+    // the bounding-box diagonal) is the point of the measured speed/error front chosen for
+    // interactive use: bench/results/README.md.
+    int samples = 8;
     // Side of the tiled random-vector texture, 1..64.
     int noise_size = 4;
     // Kernel and noise come from this seed through our own PRNG (PCG32).
     uint64_t seed = 1;
     // Kernel rotated into the normal's hemisphere; false: a ball kernel reflected by the noise.
     bool hemisphere = true;
-    BlurMode blur = BlurMode::box;
-    // Side n of the blur footprint for both blurs, offsets -(n/2) .. n - 1 - n/2 (0 = noise_size).
-    int blur_size = 0;
-    // Depth-aware blur: taps whose eye distance differs from the centre's by more than this
-    // fraction of it are not mixed.
-    float blur_depth_tolerance = 0.05f;
 };
 
-// Throws ssao::Error naming the first bad parameter and the accepted range.
+struct BlurParams {
+    BlurMode mode = BlurMode::box;
+    // Side n of the footprint for both blurs, offsets -(n/2) .. n - 1 - n/2 (0 = the method's
+    // noise period: noise_size for the seed method).
+    int size = 0;
+    // Depth-aware blur: taps whose eye distance differs from the centre's by more than this
+    // fraction of it are not mixed.
+    float depth_tolerance = 0.05f;
+};
+
+struct SsaoParams {
+    AoMethod method = AoMethod::seed;
+    OcclusionParams occlusion;
+    SeedSampling sampling; // read by the seed method only
+    BlurParams blur;
+};
+
+// Throws ssao::Error naming the first bad parameter (as the option tables spell it) and its range.
 void validate(const SsaoParams& params);
 
+// The footprint side the blur uses: blur.size, or the method's noise period when that is 0.
+int blur_footprint(const SsaoParams& params);
+
+const char* to_string(AoMethod method);
 const char* to_string(BlurMode mode);
-BlurMode parse_blur_mode(const std::string& text);     // throws ssao::Error
+AoMethod parse_ao_method(const std::string& text); // throws ssao::Error
+BlurMode parse_blur_mode(const std::string& text); // throws ssao::Error
 
 } // namespace ssao

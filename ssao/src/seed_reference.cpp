@@ -1,11 +1,11 @@
-// The scalar reference: the seed's shader, step by step, one pixel at a time. It is the oracle the
-// SIMD kernels (ssao_simd.inl) are tested against bit for bit, so every expression here fixes an
+// The seed method's scalar reference: the seed's shader, step by step, one pixel at a time. It is
+// the oracle the SIMD twin (seed_simd.inl) is tested against bit for bit, so every expression here fixes an
 // order of operations that they mirror. No FMA (-ffp-contract=off), no approximate reciprocals.
 #include <cmath>
 
 #include <glm/vec3.hpp>
 
-#include "kernel_abi.h"
+#include "path_abi.h"
 
 namespace ssao::detail {
 
@@ -24,13 +24,13 @@ inline glm::vec3 scale3(const glm::vec3& v, float s) {
 
 // Step 1 (and step 5): eye-space position from NDC through the inverse projection,
 // P^-1 (x, y, z, 1) = (x / P00, y / P11, -1, (z + P22) / P32), then the divide by w.
-inline glm::vec3 reconstruct_eye_position(const AoJob& j, float ndc_x, float ndc_y, float ndc_z) {
-    const float inv_w = 1.0f / (ndc_z * j.inv_p32 + j.p22_over_p32);
+inline glm::vec3 reconstruct_eye_position(const SeedJob& j, float ndc_x, float ndc_y, float ndc_z) {
+    const float inv_w = eye_w_at_ndc_depth(ndc_z, j.inv_p32, j.p22_over_p32);
     return {ndc_x * j.inv_p00 * inv_w, ndc_y * j.inv_p11 * inv_w, -inv_w};
 }
 
 // (1 - d/R)^p inside the radius, 0 beyond: near occluders count more, far ones not at all.
-inline float occlusion_falloff(const AoJob& j, float distance) {
+inline float occlusion_falloff(const SeedJob& j, float distance) {
     const float t = distance * j.inv_radius;
     if (!(t < 1.0f)) return 0.0f;
     const float base = 1.0f - t;
@@ -39,7 +39,7 @@ inline float occlusion_falloff(const AoJob& j, float distance) {
     return w;
 }
 
-float ambient_occlusion(const AoJob& j, int x, int y) {
+float ambient_occlusion(const SeedJob& j, int x, int y) {
     const float depth = j.depth[size_t(y) * j.stride + size_t(x)];
     if (!(depth < 1.0f)) return 1.0f; // background: nothing to occlude
 
@@ -121,64 +121,10 @@ float ambient_occlusion(const AoJob& j, int x, int y) {
 
 } // namespace
 
-void ao_rows_scalar(const AoJob& j, int y0, int y1) {
+void seed_rows_reference(const SeedJob& j, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
         float* out = j.out + size_t(y) * j.stride;
         for (int x = 0; x < j.width; ++x) out[x] = ambient_occlusion(j, x, y);
-    }
-}
-
-// Blur tap weight: the box takes every tap; the depth-aware blur only taps whose eye distance is
-// within `tolerance` (relative) of the centre's. `depth` holds eye distances, +inf for background.
-inline float tap_weight(const BlurJob& j, float centre, float tap) {
-    if (!j.depth_aware) return 1.0f;
-    return std::fabs(tap - centre) <= j.tolerance * centre ? 1.0f : 0.0f;
-}
-
-void blur_h_scalar(const BlurJob& j, int y0, int y1) {
-    const float box_taps = float(j.hi - j.lo + 1);
-    for (int y = y0; y < y1; ++y) {
-        const float* in = j.in + size_t(y - j.in_row0) * j.stride;
-        const float* dz = j.depth + size_t(y) * j.stride;
-        float* out = j.out + size_t(y - j.out_row0) * j.stride;
-        for (int x = 0; x < j.width; ++x) {
-            if (j.depth_aware && !(dz[x] < INFINITY)) {
-                out[x] = in[x];
-                continue;
-            }
-            float sum = 0.0f, weight = 0.0f;
-            for (int o = j.lo; o <= j.hi; ++o) {
-                const int xt = x + o < 0          ? 0
-                               : x + o >= j.width ? j.width - 1
-                                                  : x + o; // clamp to edge
-                const float w = tap_weight(j, dz[x], dz[xt]);
-                sum = sum + w * in[xt];
-                weight = weight + w;
-            }
-            out[x] = sum / (j.depth_aware ? weight : box_taps);
-        }
-    }
-}
-
-void blur_v_scalar(const BlurJob& j, int y0, int y1) {
-    const float box_taps = float(j.hi - j.lo + 1);
-    for (int y = y0; y < y1; ++y) {
-        const float* dz = j.depth + size_t(y) * j.stride;
-        float* out = j.out + size_t(y - j.out_row0) * j.stride;
-        for (int x = 0; x < j.width; ++x) {
-            if (j.depth_aware && !(dz[x] < INFINITY)) {
-                out[x] = j.in[size_t(y - j.in_row0) * j.stride + size_t(x)];
-                continue;
-            }
-            float sum = 0.0f, weight = 0.0f;
-            for (int o = j.lo; o <= j.hi; ++o) {
-                const int yt = y + o < 0 ? 0 : y + o >= j.height ? j.height - 1 : y + o;
-                const float w = tap_weight(j, dz[x], j.depth[size_t(yt) * j.stride + size_t(x)]);
-                sum = sum + w * j.in[size_t(yt - j.in_row0) * j.stride + size_t(x)];
-                weight = weight + w;
-            }
-            out[x] = sum / (j.depth_aware ? weight : box_taps);
-        }
     }
 }
 

@@ -1,11 +1,11 @@
-// The SIMD twin of ssao_reference.cpp, written once against `Lanes` (simd.h) and included by one
+// The seed method's SIMD twin of seed_reference.cpp, written once against `Lanes` (simd.h) and included by one
 // translation unit per ISA. Each block mirrors the reference line for line, in the same order of
 // operations, so all paths give the same bits. Lanes past the image width compute junk into the
 // row padding (rows are padded to 16 floats), which nothing reads.
 //
 // Several pixel groups are interleaved in the sample loop: the gathers miss the caches and the
 // arithmetic is a dependency chain, so independent groups keep the core busy while one waits.
-#include "kernel_abi.h"
+#include "path_abi.h"
 #include "simd.h"
 
 namespace ssao::detail {
@@ -35,7 +35,7 @@ inline V3 select3(M m, const V3& a, const V3& b) {
     return {L::select(m, a.x, b.x), L::select(m, a.y, b.y), L::select(m, a.z, b.z)};
 }
 
-inline F occlusion_falloff(const AoJob& j, F distance) {
+inline F occlusion_falloff(const SeedJob& j, F distance) {
     const F t = L::mul(distance, L::set1(j.inv_radius));
     const F base = L::sub(L::set1(1.0f), t);
     F w = L::set1(1.0f);
@@ -50,7 +50,7 @@ struct PixelGroup {
     F occlusion;
 };
 
-inline PixelGroup begin_group(const AoJob& j, int x0, int y, float ndc_y_inv_p11) {
+inline PixelGroup begin_group(const SeedJob& j, int x0, int y, float ndc_y_inv_p11) {
     PixelGroup g;
     const size_t row = size_t(y) * j.stride;
     const F depth = L::load(j.depth + row + size_t(x0));
@@ -61,7 +61,7 @@ inline PixelGroup begin_group(const AoJob& j, int x0, int y, float ndc_y_inv_p11
     if (!L::any(g.foreground)) return g;
 
     // reconstruct_eye_position of the reference, its factors precomputed with the same bits: 1 / w
-    // per pixel (AoJob::eye_inv_w), ndc_x inv_p00 per column, ndc_y inv_p11 per row.
+    // per pixel (SeedJob::eye_inv_w), ndc_x inv_p00 per column, ndc_y inv_p11 per row.
     const F inv_w = L::load(j.eye_inv_w + row + size_t(x0));
     g.p = {L::mul(L::load(j.ndc_x_inv_p00 + size_t(x0)), inv_w),
            L::mul(L::set1(ndc_y_inv_p11), inv_w), L::neg(inv_w)};
@@ -102,7 +102,7 @@ struct SampleProbe {
 };
 
 // Step 2 and 3: the sample, its texel, the occluder's depth. False when no lane is valid.
-inline bool probe_sample(const AoJob& j, const PixelGroup& g, int i, SampleProbe& q) {
+inline bool probe_sample(const SeedJob& j, const PixelGroup& g, int i, SampleProbe& q) {
     const F kx = L::set1(j.kx[i]), ky = L::set1(j.ky[i]), kz = L::set1(j.kz[i]);
     V3 dir;
     if (j.hemisphere) {
@@ -135,13 +135,13 @@ inline bool probe_sample(const AoJob& j, const PixelGroup& g, int i, SampleProbe
     const L::I index = L::imul_add(L::to_int(L::select(valid, q.tex_y, L::zero())), int(j.stride),
                                    L::to_int(L::select(valid, q.tex_x, L::zero())));
     // The reference computes 1 / w' of the occluder from its depth B; the kernels gather the same
-    // bits precomputed once per pixel (AoJob::eye_inv_w), saving a division per sample.
+    // bits precomputed once per pixel (SeedJob::eye_inv_w), saving a division per sample.
     q.occluder_inv_w = L::gather(j.eye_inv_w, index, valid, L::set1(1.0f));
     return true;
 }
 
 // Steps 4 and 5: the depth test and the occluder's distance-weighted contribution.
-inline void score_sample(const AoJob& j, PixelGroup& g, const SampleProbe& q) {
+inline void score_sample(const SeedJob& j, PixelGroup& g, const SampleProbe& q) {
     const F one = L::set1(1.0f), half = L::set1(0.5f);
     const F ox = L::sub(L::mul(L::add(q.tex_x, half), L::set1(j.two_over_width)), one);
     const F oy = L::sub(L::mul(L::add(q.tex_y, half), L::set1(j.two_over_height)), one);
@@ -160,7 +160,7 @@ inline void score_sample(const AoJob& j, PixelGroup& g, const SampleProbe& q) {
 
 constexpr int kGroups = 4; // interleaved pixel groups per step
 
-void ao_rows(const AoJob& j, int y0, int y1) {
+void seed_rows(const SeedJob& j, int y0, int y1) {
     const F one = L::set1(1.0f);
     const F samples = L::set1(float(j.samples));
     for (int y = y0; y < y1; ++y) {
@@ -187,102 +187,6 @@ void ao_rows(const AoJob& j, int y0, int y1) {
             }
         }
     }
-}
-
-// The blur, instantiated once for the box (every tap weighs 1: the reference's `sum + 1 * v` is
-// `sum + v` exactly, and no depth is read) and once for the depth-aware blur.
-template <bool kDepthAware> struct Blur {
-    // Tap weight: only taps whose eye distance is within `tolerance` (relative) of the centre's.
-    static F tap_weight(const BlurJob& j, F centre, F tap) {
-        return L::select(L::le(L::abs(L::sub(tap, centre)), L::mul(L::set1(j.tolerance), centre)),
-                         L::set1(1.0f), L::zero());
-    }
-    static void add_tap(const BlurJob& j, F centre, F value, F depth, F& sum, F& weight) {
-        if (!kDepthAware) {
-            sum = L::add(sum, value);
-            return;
-        }
-        const F w = tap_weight(j, centre, depth);
-        sum = L::add(sum, L::mul(w, value));
-        weight = L::add(weight, w);
-    }
-    // The reference copies background pixels (eye distance +inf) through the depth-aware blur.
-    static bool all_background(F centre_depth) {
-        return kDepthAware && !L::any(L::lt(centre_depth, L::set1(__builtin_inff())));
-    }
-    static F finish(const BlurJob& j, F sum, F weight, F centre_depth, F centre_value) {
-        if (!kDepthAware) return L::div(sum, L::set1(float(j.hi - j.lo + 1)));
-        return L::select(L::lt(centre_depth, L::set1(__builtin_inff())), L::div(sum, weight),
-                         centre_value);
-    }
-
-    static void rows_h(const BlurJob& j, int y0, int y1) {
-        alignas(64) float tv[L::kWidth], td[L::kWidth];
-        for (int y = y0; y < y1; ++y) {
-            const float* in = j.in + size_t(y - j.in_row0) * j.stride;
-            const float* dz = j.depth + size_t(y) * j.stride;
-            float* out = j.out + size_t(y - j.out_row0) * j.stride;
-            for (int x = 0; x < j.width; x += L::kWidth) {
-                const bool interior = x + j.lo >= 0 && x + L::kWidth - 1 + j.hi < j.width;
-                const F centre = kDepthAware ? L::load(dz + x) : L::zero();
-                if (all_background(centre)) {
-                    L::store(out + x, L::load(in + x));
-                    continue;
-                }
-                F sum = L::zero(), weight = L::zero();
-                for (int o = j.lo; o <= j.hi; ++o) {
-                    F value, depth = L::zero();
-                    if (interior) {
-                        value = L::load(in + x + o);
-                        if (kDepthAware) depth = L::load(dz + x + o);
-                    } else { // clamp to edge lane by lane, as the reference does
-                        for (int l = 0; l < L::kWidth; ++l) {
-                            const int xt = x + l + o < 0          ? 0
-                                           : x + l + o >= j.width ? j.width - 1
-                                                                  : x + l + o;
-                            tv[l] = in[xt];
-                            if (kDepthAware) td[l] = dz[xt];
-                        }
-                        value = L::load(tv);
-                        if (kDepthAware) depth = L::load(td);
-                    }
-                    add_tap(j, centre, value, depth, sum, weight);
-                }
-                L::store(out + x, finish(j, sum, weight, centre, L::load(in + x)));
-            }
-        }
-    }
-
-    static void rows_v(const BlurJob& j, int y0, int y1) {
-        for (int y = y0; y < y1; ++y) {
-            const float* dz = j.depth + size_t(y) * j.stride;
-            const float* in = j.in + size_t(y - j.in_row0) * j.stride;
-            float* out = j.out + size_t(y - j.out_row0) * j.stride;
-            for (int x = 0; x < j.width; x += L::kWidth) {
-                const F centre = kDepthAware ? L::load(dz + x) : L::zero();
-                if (all_background(centre)) {
-                    L::store(out + x, L::load(in + x));
-                    continue;
-                }
-                F sum = L::zero(), weight = L::zero();
-                for (int o = j.lo; o <= j.hi; ++o) {
-                    const int yt = y + o < 0 ? 0 : y + o >= j.height ? j.height - 1 : y + o;
-                    const float* tap_in = j.in + size_t(yt - j.in_row0) * j.stride + size_t(x);
-                    const float* tap_dz = j.depth + size_t(yt) * j.stride + size_t(x);
-                    add_tap(j, centre, L::load(tap_in), kDepthAware ? L::load(tap_dz) : L::zero(),
-                            sum, weight);
-                }
-                L::store(out + x, finish(j, sum, weight, centre, L::load(in + x)));
-            }
-        }
-    }
-};
-
-void blur_h(const BlurJob& j, int y0, int y1) {
-    j.depth_aware ? Blur<true>::rows_h(j, y0, y1) : Blur<false>::rows_h(j, y0, y1);
-}
-void blur_v(const BlurJob& j, int y0, int y1) {
-    j.depth_aware ? Blur<true>::rows_v(j, y0, y1) : Blur<false>::rows_v(j, y0, y1);
 }
 
 } // namespace

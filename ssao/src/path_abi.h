@@ -1,13 +1,18 @@
-// What the per-ISA kernels receive: plain pointers and numbers only. The ISA translation units are
+// What the SIMD paths export and receive: one table of row functions per path (PathFunctions), and
+// the jobs they run on, plain pointers and numbers only. The ISA translation units (path_*.cpp) are
 // compiled with -msse4.1 / -mavx2 / -mavx512f, so they must not instantiate inline code shared with
 // the rest of the program (STL, glm): the linker could keep their copy for everyone.
+//
+// Adding a method: its job struct and row-function type here, one entry in PathFunctions, its
+// reference (METHOD_reference.cpp) and SIMD twin (METHOD_simd.inl, included by every path_*.cpp).
 #pragma once
 
 #include <cstddef>
 
 namespace ssao::detail {
 
-struct AoJob {
+// The seed method (seed_reference.cpp, seed_simd.inl).
+struct SeedJob {
     // G-buffer, row 0 at the bottom, `stride` floats per row.
     const float* depth;
     const float *nx, *ny, *nz;
@@ -54,21 +59,30 @@ struct BlurJob {
 };
 
 // Rows [y0, y1) of raw AO.
-using AoRowsFn = void (*)(const AoJob&, int y0, int y1);
+using SeedRowsFn = void (*)(const SeedJob&, int y0, int y1);
 // Horizontal pass over rows [y0, y1) from job.in to job.out, vertical pass likewise.
 using BlurRowsFn = void (*)(const BlurJob&, int y0, int y1);
 
-void ao_rows_scalar(const AoJob&, int, int);
-void blur_h_scalar(const BlurJob&, int, int);
-void blur_v_scalar(const BlurJob&, int, int);
-void ao_rows_sse41(const AoJob&, int, int);
-void blur_h_sse41(const BlurJob&, int, int);
-void blur_v_sse41(const BlurJob&, int, int);
-void ao_rows_avx2(const AoJob&, int, int);
-void blur_h_avx2(const BlurJob&, int, int);
-void blur_v_avx2(const BlurJob&, int, int);
-void ao_rows_avx512(const AoJob&, int, int);
-void blur_h_avx512(const BlurJob&, int, int);
-void blur_v_avx512(const BlurJob&, int, int);
+// Everything one SIMD path runs. Every path's table gives the scalar reference's bits.
+struct PathFunctions {
+    SeedRowsFn seed_rows;
+    BlurRowsFn blur_h, blur_v;
+};
+extern const PathFunctions kScalarFunctions; // path_scalar.cpp: the references
+extern const PathFunctions kSse41Functions;  // path_sse41.cpp
+extern const PathFunctions kAvx2Functions;   // path_avx2.cpp
+extern const PathFunctions kAvx512Functions; // path_avx512.cpp
+
+// The scalar references, the oracles of the SIMD twins.
+void seed_rows_reference(const SeedJob&, int y0, int y1);
+void blur_h_reference(const BlurJob&, int y0, int y1);
+void blur_v_reference(const BlurJob&, int y0, int y1);
+
+// The eye distance -z_eye at NDC depth z: the w of P^-1 (x, y, z, 1) = (., ., -1, (z + P22) / P32)
+// (Projection in ssao.h), as 1 / (z inv_p32 + p22_over_p32). The one place the formula is written:
+// the view-space pre-pass evaluates it for every pixel, the references for each occluder.
+static inline float eye_w_at_ndc_depth(float ndc_z, float inv_p32, float p22_over_p32) {
+    return 1.0f / (ndc_z * inv_p32 + p22_over_p32);
+}
 
 } // namespace ssao::detail

@@ -1,0 +1,110 @@
+// The SIMD twin of blur_reference.cpp, written once against `Lanes` (simd.h) and included by one
+// translation unit per ISA, after seed_simd.inl or on its own.
+#include "path_abi.h"
+#include "simd.h"
+
+namespace ssao::detail {
+namespace {
+
+using L = Lanes;
+using F = L::F;
+using M = L::M;
+
+// The blur, instantiated once for the box (every tap weighs 1: the reference's `sum + 1 * v` is
+// `sum + v` exactly, and no depth is read) and once for the depth-aware blur.
+template <bool kDepthAware> struct Blur {
+    // Tap weight: only taps whose eye distance is within `tolerance` (relative) of the centre's.
+    static F tap_weight(const BlurJob& j, F centre, F tap) {
+        return L::select(L::le(L::abs(L::sub(tap, centre)), L::mul(L::set1(j.tolerance), centre)),
+                         L::set1(1.0f), L::zero());
+    }
+    static void add_tap(const BlurJob& j, F centre, F value, F depth, F& sum, F& weight) {
+        if (!kDepthAware) {
+            sum = L::add(sum, value);
+            return;
+        }
+        const F w = tap_weight(j, centre, depth);
+        sum = L::add(sum, L::mul(w, value));
+        weight = L::add(weight, w);
+    }
+    // The reference copies background pixels (eye distance +inf) through the depth-aware blur.
+    static bool all_background(F centre_depth) {
+        return kDepthAware && !L::any(L::lt(centre_depth, L::set1(__builtin_inff())));
+    }
+    static F finish(const BlurJob& j, F sum, F weight, F centre_depth, F centre_value) {
+        if (!kDepthAware) return L::div(sum, L::set1(float(j.hi - j.lo + 1)));
+        return L::select(L::lt(centre_depth, L::set1(__builtin_inff())), L::div(sum, weight),
+                         centre_value);
+    }
+
+    static void rows_h(const BlurJob& j, int y0, int y1) {
+        alignas(64) float tv[L::kWidth], td[L::kWidth];
+        for (int y = y0; y < y1; ++y) {
+            const float* in = j.in + size_t(y - j.in_row0) * j.stride;
+            const float* dz = j.depth + size_t(y) * j.stride;
+            float* out = j.out + size_t(y - j.out_row0) * j.stride;
+            for (int x = 0; x < j.width; x += L::kWidth) {
+                const bool interior = x + j.lo >= 0 && x + L::kWidth - 1 + j.hi < j.width;
+                const F centre = kDepthAware ? L::load(dz + x) : L::zero();
+                if (all_background(centre)) {
+                    L::store(out + x, L::load(in + x));
+                    continue;
+                }
+                F sum = L::zero(), weight = L::zero();
+                for (int o = j.lo; o <= j.hi; ++o) {
+                    F value, depth = L::zero();
+                    if (interior) {
+                        value = L::load(in + x + o);
+                        if (kDepthAware) depth = L::load(dz + x + o);
+                    } else { // clamp to edge lane by lane, as the reference does
+                        for (int l = 0; l < L::kWidth; ++l) {
+                            const int xt = x + l + o < 0          ? 0
+                                           : x + l + o >= j.width ? j.width - 1
+                                                                  : x + l + o;
+                            tv[l] = in[xt];
+                            if (kDepthAware) td[l] = dz[xt];
+                        }
+                        value = L::load(tv);
+                        if (kDepthAware) depth = L::load(td);
+                    }
+                    add_tap(j, centre, value, depth, sum, weight);
+                }
+                L::store(out + x, finish(j, sum, weight, centre, L::load(in + x)));
+            }
+        }
+    }
+
+    static void rows_v(const BlurJob& j, int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            const float* dz = j.depth + size_t(y) * j.stride;
+            const float* in = j.in + size_t(y - j.in_row0) * j.stride;
+            float* out = j.out + size_t(y - j.out_row0) * j.stride;
+            for (int x = 0; x < j.width; x += L::kWidth) {
+                const F centre = kDepthAware ? L::load(dz + x) : L::zero();
+                if (all_background(centre)) {
+                    L::store(out + x, L::load(in + x));
+                    continue;
+                }
+                F sum = L::zero(), weight = L::zero();
+                for (int o = j.lo; o <= j.hi; ++o) {
+                    const int yt = y + o < 0 ? 0 : y + o >= j.height ? j.height - 1 : y + o;
+                    const float* tap_in = j.in + size_t(yt - j.in_row0) * j.stride + size_t(x);
+                    const float* tap_dz = j.depth + size_t(yt) * j.stride + size_t(x);
+                    add_tap(j, centre, L::load(tap_in), kDepthAware ? L::load(tap_dz) : L::zero(),
+                            sum, weight);
+                }
+                L::store(out + x, finish(j, sum, weight, centre, L::load(in + x)));
+            }
+        }
+    }
+};
+
+void blur_h(const BlurJob& j, int y0, int y1) {
+    j.depth_aware ? Blur<true>::rows_h(j, y0, y1) : Blur<false>::rows_h(j, y0, y1);
+}
+void blur_v(const BlurJob& j, int y0, int y1) {
+    j.depth_aware ? Blur<true>::rows_v(j, y0, y1) : Blur<false>::rows_v(j, y0, y1);
+}
+
+} // namespace
+} // namespace ssao::detail

@@ -1,0 +1,13 @@
+// One SIMD path: every method's twin and the blurs compiled for one ISA (flags in
+// ssao/CMakeLists.txt), exported as one table.
+// GCC 12 warns about _mm512_undefined_ps() inside its own intrinsics headers (GCC bug 105593).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#define SSAO_ISA_AVX512
+#include "blur_simd.inl"
+#include "seed_simd.inl"
+
+namespace ssao::detail {
+extern const PathFunctions kAvx512Functions = {seed_rows, blur_h, blur_v};
+} // namespace ssao::detail

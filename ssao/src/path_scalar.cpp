@@ -1,0 +1,7 @@
+// The scalar path: the references themselves.
+#include "path_abi.h"
+
+namespace ssao::detail {
+extern const PathFunctions kScalarFunctions = {seed_rows_reference, blur_h_reference,
+                                               blur_v_reference};
+} // namespace ssao::detail

@@ -19,7 +19,9 @@ std::string text(float v) { // shortest form that reads back as the same float
     std::snprintf(buf, sizeof buf, "%.9g", double(v));
     return buf;
 }
-std::string text(int v) { return std::to_string(v); }
+std::string text(int v) {
+    return std::to_string(v);
+}
 } // namespace
 
 void validate(const SsaoParams& p) {

@@ -16,8 +16,8 @@ bool FrameHashes::operator==(const FrameHashes& o) const {
            ao == o.ao;
 }
 
-Frame render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params,
-                   SimdPath path, int threads) {
+Frame render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params, SimdPath path,
+                   int threads) {
     Frame f;
     SsaoWorkspace ws;
     render_frame(mesh, camera, params, path, threads, f, ws);

@@ -18,8 +18,7 @@ void run_seed_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& ws)
     const GBuffer& g = in.gbuffer;
     const Projection& proj = in.projection;
     const std::vector<glm::vec3> kernel = make_sample_kernel(sp.samples, sp.hemisphere, sp.seed);
-    const std::vector<glm::vec3> noise =
-        make_noise_texture(sp.noise_size, sp.hemisphere, sp.seed);
+    const std::vector<glm::vec3> noise = make_noise_texture(sp.noise_size, sp.hemisphere, sp.seed);
     std::vector<float> kx, ky, kz, rx, ry, rz;
     for (const glm::vec3& v : kernel) kx.push_back(v.x), ky.push_back(v.y), kz.push_back(v.z);
     for (const glm::vec3& v : noise) rx.push_back(v.x), ry.push_back(v.y), rz.push_back(v.z);

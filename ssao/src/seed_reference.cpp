@@ -1,6 +1,7 @@
 // The seed method's scalar reference: the seed's shader, step by step, one pixel at a time. It is
-// the oracle the SIMD twin (seed_simd.inl) is tested against bit for bit, so every expression here fixes an
-// order of operations that they mirror. No FMA (-ffp-contract=off), no approximate reciprocals.
+// the oracle the SIMD twin (seed_simd.inl) is tested against bit for bit, so every expression here
+// fixes an order of operations that they mirror. No FMA (-ffp-contract=off), no approximate
+// reciprocals.
 #include <cmath>
 
 #include <glm/vec3.hpp>

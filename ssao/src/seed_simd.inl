@@ -1,7 +1,7 @@
-// The seed method's SIMD twin of seed_reference.cpp, written once against `Lanes` (simd.h) and included by one
-// translation unit per ISA. Each block mirrors the reference line for line, in the same order of
-// operations, so all paths give the same bits. Lanes past the image width compute junk into the
-// row padding (rows are padded to 16 floats), which nothing reads.
+// The seed method's SIMD twin of seed_reference.cpp, written once against `Lanes` (simd.h) and
+// included by one translation unit per ISA. Each block mirrors the reference line for line, in the
+// same order of operations, so all paths give the same bits. Lanes past the image width compute
+// junk into the row padding (rows are padded to 16 floats), which nothing reads.
 //
 // Several pixel groups are interleaved in the sample loop: the gathers miss the caches and the
 // arithmetic is a dependency chain, so independent groups keep the core busy while one waits.

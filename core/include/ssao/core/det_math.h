@@ -14,8 +14,11 @@ double cos_deterministic(double x);
 
 // Single precision, per pixel: the scalar instances of det_math_lanes.h, so a SIMD kernel that
 // calls the lane template with its own lane type gets these exact bits in every lane.
-float acos_deterministic(float x);             // x clamped to [-1, 1]; result in [0, pi]
-float atan2_deterministic(float y, float x);   // result in [-pi, pi]; atan2(0, 0) = 0
-void sincos_deterministic(float x, float& sin_x, float& cos_x); // |x| <= 64 pi
+// Measured maximum absolute errors (tests/test_core.cpp pins them): acos 4.1e-7 (x clamped to
+// [-1, 1]; result in [0, pi]), atan2 3.1e-7 (result in [-pi, pi], atan2(0, 0) = 0), sin and cos
+// 8.5e-8 for |x| <= 64 pi.
+float acos_deterministic(float x);
+float atan2_deterministic(float y, float x);
+void sincos_deterministic(float x, float& sin_x, float& cos_x);
 
 } // namespace ssao

@@ -25,6 +25,7 @@ struct ScalarLane {
 };
 
 constexpr float kPi = 3.14159265358979323846f;
+constexpr float kPiLo = -8.742278e-8f; // pi - kPi
 constexpr float kHalfPi = 1.57079632679489661923f;
 
 // acos(x) for x in [-1, 1] (clamped): Abramowitz & Stegun 4.4.46, acos(a) = sqrt(1 - a) P7(a) for
@@ -42,7 +43,9 @@ template <class L> typename L::F acos(typename L::F x) {
     p = L::add(L::mul(p, a), L::set1(-0.2145988016f));
     p = L::add(L::mul(p, a), L::set1(1.5707963050f));
     const F r = L::mul(L::sqrt(L::sub(one, a)), p);
-    return L::select(L::lt(x, L::set1(0.0f)), L::sub(L::set1(kPi), r), r);
+    // pi - r with pi in two parts (float(pi) is 8.7e-8 above pi), which halves the error near -1.
+    const F reflected = L::add(L::sub(L::set1(kPi), r), L::set1(kPiLo));
+    return L::select(L::lt(x, L::set1(0.0f)), reflected, r);
 }
 
 // atan(t) for t in [0, 1]: Abramowitz & Stegun 4.4.49, atan(t) = t P8(t^2) (|error| <= 2e-8
@@ -80,13 +83,12 @@ template <class L> typename L::F atan2(typename L::F y, typename L::F x) {
 // sin and cos of |x| <= 64 pi: x = r + k pi/2 with |r| <= pi/4 (two-part Cody-Waite: the first
 // part has 8 significant bits, so k times it is exact for |k| < 2^16), then Taylor series to r^11
 // and r^12 (truncation below 3e-11 there), each quadrant from the pair (sin r, cos r).
-template <class L>
-void sincos(typename L::F x, typename L::F& sin_x, typename L::F& cos_x) {
+template <class L> void sincos(typename L::F x, typename L::F& sin_x, typename L::F& cos_x) {
     using F = typename L::F;
     const F half = L::set1(0.5f), zero = L::set1(0.0f);
     const F k = L::floor(L::add(L::mul(x, L::set1(0.636619772f)), half));
-    const F r = L::sub(L::sub(x, L::mul(k, L::set1(1.5703125f))),
-                       L::mul(k, L::set1(4.83826794897e-4f)));
+    const F r =
+        L::sub(L::sub(x, L::mul(k, L::set1(1.5703125f))), L::mul(k, L::set1(4.83826794897e-4f)));
     const F r2 = L::mul(r, r);
     F s = L::set1(-2.5052108e-8f);
     s = L::add(L::mul(s, r2), L::set1(2.7557319e-6f));

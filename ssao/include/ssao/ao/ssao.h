@@ -23,8 +23,8 @@ FloatPlane blur_ao(const FloatPlane& ao, const GBuffer& gbuffer, const Projectio
 // Reusable memory for repeated frames: the outputs and scratch planes keep their allocation when
 // the size does not change (fresh pages cost more than a blur pass here).
 struct SsaoWorkspace {
-    ViewSpace view;                      // the pre-pass
-    FloatPlane eye_distance, blur_tmp;   // the blurs'
+    ViewSpace view;                     // the pre-pass
+    FloatPlane eye_distance, blur_tmp;  // the blurs'
     std::vector<float> seed_noise_rows; // the seed method's noise tile repeated along a row
 };
 void compute_ao(const GBuffer& gbuffer, const Projection& projection, const SsaoParams& params,

@@ -1,0 +1,146 @@
+// ssao::core: the deterministic math (maximum errors against long double, the same bits in every
+// SIMD lane), the PRNG streams, the SIMD path names.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "ssao/core/det_math.h"
+#include "ssao/core/error.h"
+#include "ssao/core/random.h"
+#include "ssao/core/simd_path.h"
+
+void det_math_batch_sse41(const float*, const float*, int, float*, float*, float*, float*);
+void det_math_batch_avx2(const float*, const float*, int, float*, float*, float*, float*);
+void det_math_batch_avx512(const float*, const float*, int, float*, float*, float*, float*);
+
+namespace {
+
+uint32_t bits(float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+constexpr long double kPiL = 3.141592653589793238462643383279502884L;
+
+// Arguments: a uniform grid plus the edges, so both the polynomial's and the branches' errors show.
+std::vector<float> grid(float lo, float hi, int n) {
+    std::vector<float> v;
+    for (int i = 0; i <= n; ++i) v.push_back(lo + (hi - lo) * float(i) / float(n));
+    return v;
+}
+
+} // namespace
+
+// The bounds below are the measured maxima over these grids rounded up to one significant digit;
+// they are what det_math.h promises. A change of polynomial or order of operations that loses
+// accuracy fails here.
+TEST_CASE("acos_deterministic: maximum error 5e-7 rad on [-1, 1] (measured 4.1e-7), exact at 1",
+          "[core]") {
+    long double max_err = 0;
+    for (float x : grid(-1.0f, 1.0f, 2000000)) {
+        const long double e =
+            std::fabs((long double)ssao::acos_deterministic(x) - std::acos((long double)x));
+        max_err = std::max(max_err, e);
+    }
+    INFO("max |acos error| = " << double(max_err));
+    CHECK(max_err < 5e-7L);
+    CHECK(ssao::acos_deterministic(1.0f) == 0.0f);
+    CHECK(std::fabs(ssao::acos_deterministic(-1.0f) - float(kPiL)) <= 3e-7f);
+    CHECK(ssao::acos_deterministic(1.5f) == 0.0f); // clamped
+    CHECK(ssao::acos_deterministic(-7.0f) == ssao::acos_deterministic(-1.0f));
+}
+
+TEST_CASE("atan2_deterministic: maximum error 4e-7 rad over all quadrants (measured 3.1e-7)",
+          "[core]") {
+    long double max_err = 0;
+    const std::vector<float> a = grid(-3.0f, 3.0f, 1500);
+    for (float y : a)
+        for (float x : a) {
+            if (x == 0.0f && y == 0.0f) continue;
+            const long double e = std::fabs((long double)ssao::atan2_deterministic(y, x) -
+                                            std::atan2((long double)y, (long double)x));
+            max_err = std::max(max_err, e);
+        }
+    INFO("max |atan2 error| = " << double(max_err));
+    CHECK(max_err < 4e-7L);
+    CHECK(ssao::atan2_deterministic(0.0f, 0.0f) == 0.0f);
+    CHECK(ssao::atan2_deterministic(0.0f, 1.0f) == 0.0f);
+    CHECK(std::fabs(ssao::atan2_deterministic(1.0f, 0.0f) - float(kPiL / 2)) <= 2e-7f);
+    CHECK(std::fabs(ssao::atan2_deterministic(0.0f, -1.0f) - float(kPiL)) <= 3e-7f);
+}
+
+TEST_CASE("sincos_deterministic: maximum error 1e-7 on |x| <= 64 pi (measured 8.5e-8)", "[core]") {
+    long double max_err = 0;
+    for (float x : grid(-201.0f, 201.0f, 2000000)) {
+        float s, c;
+        ssao::sincos_deterministic(x, s, c);
+        max_err = std::max(max_err, std::fabs((long double)s - std::sin((long double)x)));
+        max_err = std::max(max_err, std::fabs((long double)c - std::cos((long double)x)));
+    }
+    INFO("max |sin, cos error| = " << double(max_err));
+    CHECK(max_err < 1e-7L);
+    float s, c;
+    ssao::sincos_deterministic(0.0f, s, c);
+    CHECK(s == 0.0f);
+    CHECK(c == 1.0f);
+}
+
+TEST_CASE("det_math lanes: every SIMD path gives the scalar bits", "[core][simd]") {
+    std::vector<float> x, y;
+    ssao::SplitMix64 rng(7);
+    for (int i = 0; i < 4096; ++i) {
+        x.push_back(float(rng.range(-1.2, 1.2)));
+        y.push_back(float(rng.range(-2.0, 2.0)));
+    }
+    for (float e : {-1.0f, 1.0f, 0.0f, -0.0f, 0.5f, -0.5f, 1e-30f, 0.70710677f})
+        x.push_back(e), y.push_back(-e);
+    while (x.size() % 16) x.push_back(0.25f), y.push_back(0.75f);
+    const int n = int(x.size());
+    using Batch = void (*)(const float*, const float*, int, float*, float*, float*, float*);
+    const struct {
+        ssao::SimdPath path;
+        Batch fn;
+    } paths[] = {{ssao::SimdPath::sse41, det_math_batch_sse41},
+                 {ssao::SimdPath::avx2, det_math_batch_avx2},
+                 {ssao::SimdPath::avx512, det_math_batch_avx512}};
+    int checked = 0;
+    for (const auto& p : paths) {
+        if (!ssao::simd_path_supported(p.path)) continue;
+        ++checked;
+        std::vector<float> ac(n), at(n), sn(n), cs(n);
+        p.fn(x.data(), y.data(), n, ac.data(), at.data(), sn.data(), cs.data());
+        for (int i = 0; i < n; ++i) {
+            INFO(ssao::to_string(p.path) << " x = " << x[i] << " y = " << y[i]);
+            float s, c;
+            ssao::sincos_deterministic(x[i], s, c);
+            REQUIRE(bits(ac[i]) == bits(ssao::acos_deterministic(x[i])));
+            REQUIRE(bits(at[i]) == bits(ssao::atan2_deterministic(y[i], x[i])));
+            REQUIRE(bits(sn[i]) == bits(s));
+            REQUIRE(bits(cs[i]) == bits(c));
+        }
+    }
+    CHECK(checked >= 1); // every x86-64 machine this project supports has SSE4.1
+}
+
+TEST_CASE("PRNG streams are pinned", "[core]") {
+    ssao::Pcg32 pcg(42, 54); // the PCG paper's demo seeding: its first outputs
+    const uint32_t expected[] = {0xa15c02b7u, 0x7b47f409u, 0xba1d3330u, 0x83d2f293u};
+    for (uint32_t e : expected) CHECK(pcg.next() == e);
+    ssao::SplitMix64 sm(0);
+    CHECK(sm.next() == 0xe220a8397b1dcdafull); // SplitMix64's published first output from 0
+    CHECK(ssao::mix64(0) == 0);
+}
+
+TEST_CASE("SIMD paths have one spelling", "[core]") {
+    for (ssao::SimdPath p : {ssao::SimdPath::automatic, ssao::SimdPath::scalar,
+                             ssao::SimdPath::sse41, ssao::SimdPath::avx2, ssao::SimdPath::avx512})
+        CHECK(ssao::parse_simd_path(ssao::to_string(p)) == p);
+    CHECK(std::string(ssao::to_string(ssao::SimdPath::sse41)) == "sse4.1");
+    CHECK_THROWS_AS(ssao::parse_simd_path("sse"), ssao::Error);
+    CHECK(ssao::resolve_simd_path(ssao::SimdPath::automatic) != ssao::SimdPath::automatic);
+    CHECK(ssao::simd_path_supported(ssao::SimdPath::scalar));
+}

@@ -4,6 +4,8 @@ add_library(ssao_ssao
   src/ssao.cpp
   src/seed_method.cpp
   src/seed_reference.cpp
+  src/horizon_method.cpp
+  src/horizon_reference.cpp
   src/blur_reference.cpp
   src/path_scalar.cpp
   src/path_sse41.cpp

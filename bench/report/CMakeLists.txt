@@ -4,7 +4,7 @@ if(NOT TARGET ssao_reference)
   message(STATUS "ssao_reference not built: skipping ssao_report")
   return()
 endif()
-add_executable(ssao_report report.cpp sweep.cpp studies.cpp images.cpp)
+add_executable(ssao_report report.cpp sweep.cpp studies.cpp methods.cpp images.cpp)
 target_link_libraries(ssao_report PRIVATE ssao::reference ssao::ssao ssao::raster ssao::scenes
                                           PkgConfig::OIIO ssao_build_flags)
 get_filename_component(SSAO_REPORT_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)

@@ -316,6 +316,7 @@ const char* kUsage =
     "  radius    the radius-fraction study (--scenes, --fractions)\n"
     "  refs      only fill the ray-traced reference cache for the sweep (no timing)\n"
     "  strips    only the strip images (first --sizes entry, --preset)\n"
+    "  methods   every AO method against the ray-traced reference, and the screen-space limit\n"
     "options (lists are comma-separated):\n"
     "  --meshes DIR        folder with the .view files (default ../shared/meshes)\n"
     "  --out DIR           where results go (default bench/results of the source tree)\n"
@@ -435,6 +436,7 @@ int main(int argc, char** argv) {
         if (cmd == "radius") return run_radius(opt);
         if (cmd == "refs") return run_refs(opt);
         if (cmd == "strips") return run_strips(opt);
+        if (cmd == "methods") return run_methods(opt);
         std::fprintf(stderr, "unknown command '%s'\n%s", cmd.c_str(), kUsage);
         return 2;
     } catch (const std::exception& e) {

@@ -103,5 +103,6 @@ int run_epsilon(const Options& opt);
 int run_radius(const Options& opt);
 int run_refs(const Options& opt);
 int run_strips(const Options& opt);
+int run_methods(const Options& opt);
 
 } // namespace ssao::report

@@ -16,7 +16,8 @@ struct MethodInputs {
     int threads;
 };
 
-// seed_method.cpp
+// seed_method.cpp, horizon_method.cpp
 void run_seed_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& workspace);
+void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& workspace);
 
 } // namespace ssao::detail

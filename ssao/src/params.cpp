@@ -25,7 +25,8 @@ std::string text(int v) {
 } // namespace
 
 void validate(const SsaoParams& p) {
-    if (p.method != AoMethod::seed) bad("method", text(int(p.method)), "seed");
+    if (p.method != AoMethod::seed && p.method != AoMethod::horizon)
+        bad("method", text(int(p.method)), "seed or horizon");
     const OcclusionParams& o = p.occlusion;
     if (!std::isfinite(o.radius) || !(o.radius > 0.0f) || o.radius > 1e30f)
         bad("radius", text(o.radius), "finite, 0 < radius <= 1e30");
@@ -36,6 +37,11 @@ void validate(const SsaoParams& p) {
     const SeedSampling& s = p.sampling;
     if (s.samples < 1 || s.samples > 4096) bad("samples", text(s.samples), "1..4096");
     if (s.noise_size < 1 || s.noise_size > 64) bad("noise_size", text(s.noise_size), "1..64");
+    const HorizonSampling& h = p.horizon;
+    if (h.slices < 1 || h.slices > 64) bad("horizon_slices", text(h.slices), "1..64");
+    if (h.steps < 1 || h.steps > 64) bad("horizon_steps", text(h.steps), "1..64");
+    if (h.spacing_power < 1 || h.spacing_power > 2)
+        bad("horizon_spacing_power", text(h.spacing_power), "1..2");
     const BlurParams& b = p.blur;
     if (b.mode != BlurMode::none && b.mode != BlurMode::box && b.mode != BlurMode::depth)
         bad("blur", text(int(b.mode)), "none, box or depth");
@@ -46,13 +52,18 @@ void validate(const SsaoParams& p) {
 }
 
 int blur_footprint(const SsaoParams& p) {
-    return p.blur.size > 0 ? p.blur.size : p.sampling.noise_size;
+    if (p.blur.size > 0) return p.blur.size;
+    // The horizon method's noise is per pixel, with no period: the seed's 4 x 4 tile is the
+    // default.
+    return p.method == AoMethod::seed ? p.sampling.noise_size : 4;
 }
 
 const char* to_string(AoMethod method) {
     switch (method) {
     case AoMethod::seed:
         return "seed";
+    case AoMethod::horizon:
+        return "horizon";
     }
     return "?";
 }
@@ -70,9 +81,9 @@ const char* to_string(BlurMode mode) {
 }
 
 AoMethod parse_ao_method(const std::string& text) {
-    for (AoMethod m : {AoMethod::seed})
+    for (AoMethod m : {AoMethod::seed, AoMethod::horizon})
         if (text == to_string(m)) return m;
-    throw Error("unknown method '" + text + "' (expected seed)");
+    throw Error("unknown method '" + text + "' (expected seed or horizon)");
 }
 
 BlurMode parse_blur_mode(const std::string& text) {

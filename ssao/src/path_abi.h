@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace ssao::detail {
 
@@ -44,6 +45,30 @@ struct SeedJob {
     int falloff_power;
 };
 
+// The horizon method (horizon_reference.cpp, horizon_simd.inl).
+struct HorizonJob {
+    const float* depth; // window depth, row 0 at the bottom, `stride` floats per row
+    size_t stride;
+    int width, height;
+    const float* eye_inv_w;     // eye distance -z per pixel (ViewSpace::eye_inv_w)
+    const float* ndc_x_inv_p00; // per column (ViewSpace::ndc_x_inv_p00)
+    // Each pixel's surface as a screen-space plane: rd = 1 / eye distance at the texel centre
+    // (inv_eye_distance_at_ndc_depth of its depth) and its steps per pixel in x and y, the
+    // one-sided differences of smaller magnitude (0 for background). rd is affine in screen space
+    // on a planar surface, so this plane gives the steps' plane fetch and the centre's normal.
+    const float *inv_dist_dx, *inv_dist_dy;
+    float inv_p32, p22_over_p32;
+    float* out; // raw AO, same stride
+    int slices, steps;
+    bool quadratic_spacing; // steps at ((k + jitter) / K)^2 of the radius, else linear
+    uint32_t seed;
+    float inv_p00, inv_p11;
+    float half_width_p00, half_height_p11; // W P00 / 2, H P11 / 2: pixels per unit at distance 1
+    float two_over_width, two_over_height;
+    float radius, inv_radius, radius2, bias_eye;
+    int falloff_power;
+};
+
 struct BlurJob {
     // AO input and output. They may hold a band of rows only: image row y of `in` is at
     // in + (y - in_row0) stride, of `out` at out + (y - out_row0) stride.
@@ -60,12 +85,14 @@ struct BlurJob {
 
 // Rows [y0, y1) of raw AO.
 using SeedRowsFn = void (*)(const SeedJob&, int y0, int y1);
+using HorizonRowsFn = void (*)(const HorizonJob&, int y0, int y1);
 // Horizontal pass over rows [y0, y1) from job.in to job.out, vertical pass likewise.
 using BlurRowsFn = void (*)(const BlurJob&, int y0, int y1);
 
 // Everything one SIMD path runs. Every path's table gives the scalar reference's bits.
 struct PathFunctions {
     SeedRowsFn seed_rows;
+    HorizonRowsFn horizon_rows;
     BlurRowsFn blur_h, blur_v;
 };
 extern const PathFunctions kScalarFunctions; // path_scalar.cpp: the references
@@ -75,14 +102,31 @@ extern const PathFunctions kAvx512Functions; // path_avx512.cpp
 
 // The scalar references, the oracles of the SIMD twins.
 void seed_rows_reference(const SeedJob&, int y0, int y1);
+void horizon_rows_reference(const HorizonJob&, int y0, int y1);
 void blur_h_reference(const BlurJob&, int y0, int y1);
 void blur_v_reference(const BlurJob&, int y0, int y1);
 
 // The eye distance -z_eye at NDC depth z: the w of P^-1 (x, y, z, 1) = (., ., -1, (z + P22) / P32)
-// (Projection in ssao.h), as 1 / (z inv_p32 + p22_over_p32). The one place the formula is written:
-// the view-space pre-pass evaluates it for every pixel, the references for each occluder.
+// (Projection in view_space.h), as 1 / (z inv_p32 + p22_over_p32). The one place the formula is
+// written: the view-space pre-pass evaluates it for every pixel, the references for each occluder.
+// Its denominator, the inverse eye distance, is affine in NDC z and so in screen space on a plane.
+static inline float inv_eye_distance_at_ndc_depth(float ndc_z, float inv_p32, float p22_over_p32) {
+    return ndc_z * inv_p32 + p22_over_p32;
+}
 static inline float eye_w_at_ndc_depth(float ndc_z, float inv_p32, float p22_over_p32) {
-    return 1.0f / (ndc_z * inv_p32 + p22_over_p32);
+    return 1.0f / inv_eye_distance_at_ndc_depth(ndc_z, inv_p32, p22_over_p32);
+}
+
+// The horizon method's per-pixel random numbers: a 32-bit integer hash (Wellons' lowbias32) of the
+// pixel and the seed, in operations every SIMD path has (xor, logical shift, 32-bit multiply).
+static inline uint32_t pixel_hash(uint32_t x, uint32_t y, uint32_t seed) {
+    uint32_t h = (x * 0x9e3779b1u) ^ (y * 0x85ebca77u) ^ seed;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return h;
 }
 
 } // namespace ssao::detail

@@ -2,8 +2,9 @@
 // ssao/CMakeLists.txt), exported as one table.
 #define SSAO_ISA_AVX2
 #include "blur_simd.inl"
+#include "horizon_simd.inl"
 #include "seed_simd.inl"
 
 namespace ssao::detail {
-extern const PathFunctions kAvx2Functions = {seed_rows, blur_h, blur_v};
+extern const PathFunctions kAvx2Functions = {seed_rows, horizon_rows, blur_h, blur_v};
 } // namespace ssao::detail

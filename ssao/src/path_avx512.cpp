@@ -6,8 +6,9 @@
 #endif
 #define SSAO_ISA_AVX512
 #include "blur_simd.inl"
+#include "horizon_simd.inl"
 #include "seed_simd.inl"
 
 namespace ssao::detail {
-extern const PathFunctions kAvx512Functions = {seed_rows, blur_h, blur_v};
+extern const PathFunctions kAvx512Functions = {seed_rows, horizon_rows, blur_h, blur_v};
 } // namespace ssao::detail

@@ -2,6 +2,6 @@
 #include "path_abi.h"
 
 namespace ssao::detail {
-extern const PathFunctions kScalarFunctions = {seed_rows_reference, blur_h_reference,
-                                               blur_v_reference};
+extern const PathFunctions kScalarFunctions = {seed_rows_reference, horizon_rows_reference,
+                                               blur_h_reference, blur_v_reference};
 } // namespace ssao::detail

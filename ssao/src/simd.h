@@ -6,6 +6,7 @@
 #include <immintrin.h>
 
 #include <cstddef>
+#include <cstdint>
 
 namespace ssao::detail {
 namespace {
@@ -42,6 +43,14 @@ struct Lanes {
         return _mm_add_epi32(_mm_mullo_epi32(a, _mm_set1_epi32(s)), b);
     }
     static I iload(const int* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
+    // 32-bit integer lanes for the per-pixel hash (wrapping multiply, logical shift).
+    static I iset1(uint32_t v) { return _mm_set1_epi32(int(v)); }
+    static I iota_i() { return _mm_setr_epi32(0, 1, 2, 3); }
+    static I iadd(I a, I b) { return _mm_add_epi32(a, b); }
+    static I ixor(I a, I b) { return _mm_xor_si128(a, b); }
+    static I imul(I a, I b) { return _mm_mullo_epi32(a, b); }
+    template <int n> static I isrl(I a) { return _mm_srli_epi32(a, n); }
+    static F from_int(I a) { return _mm_cvtepi32_ps(a); } // exact below 2^24
     // No gather instruction before AVX2: four scalar loads, then the fallback blended in. Every
     // lane loads, masked or not, so masked-off lanes must hold an in-bounds index (the kernel sets
     // them to 0); a branch per lane would mispredict on the random masks of screen-edge samples.
@@ -83,6 +92,13 @@ struct Lanes {
         return _mm256_add_epi32(_mm256_mullo_epi32(a, _mm256_set1_epi32(s)), b);
     }
     static I iload(const int* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
+    static I iset1(uint32_t v) { return _mm256_set1_epi32(int(v)); }
+    static I iota_i() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
+    static I iadd(I a, I b) { return _mm256_add_epi32(a, b); }
+    static I ixor(I a, I b) { return _mm256_xor_si256(a, b); }
+    static I imul(I a, I b) { return _mm256_mullo_epi32(a, b); }
+    template <int n> static I isrl(I a) { return _mm256_srli_epi32(a, n); }
+    static F from_int(I a) { return _mm256_cvtepi32_ps(a); }
     static F gather(const float* base, I idx, M m, F fallback) {
         return _mm256_mask_i32gather_ps(fallback, base, idx, m, 4);
     }
@@ -127,6 +143,15 @@ struct Lanes {
         return _mm512_add_epi32(_mm512_mullo_epi32(a, _mm512_set1_epi32(s)), b);
     }
     static I iload(const int* p) { return _mm512_loadu_si512(p); }
+    static I iset1(uint32_t v) { return _mm512_set1_epi32(int(v)); }
+    static I iota_i() {
+        return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    }
+    static I iadd(I a, I b) { return _mm512_add_epi32(a, b); }
+    static I ixor(I a, I b) { return _mm512_xor_si512(a, b); }
+    static I imul(I a, I b) { return _mm512_mullo_epi32(a, b); }
+    template <int n> static I isrl(I a) { return _mm512_srli_epi32(a, n); }
+    static F from_int(I a) { return _mm512_cvtepi32_ps(a); }
     static F gather(const float* base, I idx, M m, F fallback) {
         return _mm512_mask_i32gather_ps(fallback, m, idx, base, 4);
     }

@@ -114,6 +114,9 @@ void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& para
     case AoMethod::seed:
         detail::run_seed_method(in, out, ws);
         return;
+    case AoMethod::horizon:
+        detail::run_horizon_method(in, out, ws);
+        return;
     }
 }
 

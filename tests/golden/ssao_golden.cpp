@@ -52,11 +52,12 @@ SsaoParams pin(int samples, float radius, float bias, int falloff_power, int noi
     SsaoParams p;
     // Structured bindings name every field: when a parameter group gains or loses one, this stops
     // compiling, so that no new parameter can enter the goldens at a default nobody chose here.
-    auto& [p_method, p_occlusion, p_sampling, p_blur] = p;
+    auto& [p_method, p_occlusion, p_sampling, p_horizon, p_blur] = p;
     auto& [p_radius, p_bias, p_falloff] = p_occlusion;
     auto& [p_samples, p_noise, p_seed, p_hemisphere] = p_sampling;
     auto& [p_blur_mode, p_blur_size, p_tolerance] = p_blur;
     p_method = AoMethod::seed;
+    p_horizon = HorizonSampling{}; // read by the horizon method only
     p_samples = samples;
     p_radius = radius;
     p_bias = bias;

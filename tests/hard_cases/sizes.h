@@ -89,9 +89,12 @@ inline Case size_8k() {
     const double px = double(W) * H, plane = plane_bytes_per_pixel(W);
     // Planes per pixel, counted from the structures themselves so that the budget follows the
     // code: the G-buffer (depth, nx, ny, nz, prim_id), the frame's two AO planes, and the SSAO
-    // workspace that the tool keeps for the whole run (SsaoWorkspace: only planes).
+    // workspace that the tool keeps for the whole run (SsaoWorkspace: planes, and the default
+    // seed method's noise rows; the horizon method's planes are allocated only when it runs).
+    static_assert(SsaoParams{}.method == AoMethod::seed, "count the default method's planes");
     const double gbuffer_planes = double(sizeof(GBuffer)) / sizeof(FloatPlane);
-    const double workspace_planes = double(sizeof(SsaoWorkspace)) / sizeof(FloatPlane);
+    const double workspace_planes =
+        double(sizeof(SsaoWorkspace) - sizeof(SsaoWorkspace::HorizonPlanes)) / sizeof(FloatPlane);
     const double gbuffer = gbuffer_planes * plane, ao = 2 * plane,
                  workspace = workspace_planes * plane;
     const double exr_staging = 3 * 4.0; // the interleaved copy for the normal EXR (the largest)
@@ -140,9 +143,10 @@ inline Case size_8k() {
         fmt(exr_staging) + " B: " + fmt(budget) + " B/px = " + fmt(budget * px / 1048576.0) +
         " MiB at 7680 x 4320. Measured: `ssao render` of "
         "the default scene (2 threads, " +
-        std::to_string(SsaoParams{}.sampling.samples) + " samples, box blur, six output files) peaked at " +
-        fmt(r.max_rss_mib) + " MiB RSS (" + fmt(rss_per_px) + " B/px) in " + fmt(r.seconds) +
-        " s (raster " + fmt(raster_ms) + " ms, SSAO " + fmt(ssao_ms) + " ms, blur " + fmt(blur_ms) +
+        std::to_string(SsaoParams{}.sampling.samples) +
+        " samples, box blur, six output files) peaked at " + fmt(r.max_rss_mib) + " MiB RSS (" +
+        fmt(rss_per_px) + " B/px) in " + fmt(r.seconds) + " s (raster " + fmt(raster_ms) +
+        " ms, SSAO " + fmt(ssao_ms) + " ms, blur " + fmt(blur_ms) +
         " ms; the rest is writing the images). A 16384 x 16384 frame (2^28 pixels, the largest "
         "accepted) would need " +
         fmt(budget * 268435456.0 / 1073741824.0) + " GiB.\n";

@@ -7,8 +7,9 @@
 
 namespace ssao {
 
-// The estimators. `seed`: the GLSL shader of the seed text, reproduced exactly.
-enum class AoMethod { seed };
+// The estimators. `seed`: the GLSL shader of the seed text, reproduced exactly. `horizon`: a
+// horizon-based estimator (GTAO family) of the integral the ray-traced reference computes.
+enum class AoMethod { seed, horizon };
 enum class BlurMode { none, box, depth };
 
 // Defaults are documented here and in README.md ("The algorithm"). Golden tests and benchmarks set
@@ -39,6 +40,18 @@ struct SeedSampling {
     bool hemisphere = true;
 };
 
+// The horizon method's sampling: slices about the view direction, steps along each side of a slice.
+struct HorizonSampling {
+    int slices = 2; // 1..64 directions per pixel (each a slice with two sides)
+    int steps = 8;  // 1..64 depth fetches per side, spread over the radius projected to the screen
+    // Step k of K lies at R ((k + jitter) / K)^spacing_power from the pixel, 1..2: 2 puts more
+    // steps near F, where the falloff weighs occluders most.
+    int spacing_power = 2;
+    // Per-pixel slice rotation and step jitter come from an integer hash of the pixel and this
+    // seed.
+    uint64_t seed = 1;
+};
+
 struct BlurParams {
     BlurMode mode = BlurMode::box;
     // Side n of the footprint for both blurs, offsets -(n/2) .. n - 1 - n/2 (0 = the method's
@@ -52,7 +65,8 @@ struct BlurParams {
 struct SsaoParams {
     AoMethod method = AoMethod::seed;
     OcclusionParams occlusion;
-    SeedSampling sampling; // read by the seed method only
+    SeedSampling sampling;   // read by the seed method only
+    HorizonSampling horizon; // read by the horizon method only
     BlurParams blur;
 };
 

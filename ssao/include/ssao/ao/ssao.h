@@ -26,6 +26,11 @@ struct SsaoWorkspace {
     ViewSpace view;                     // the pre-pass
     FloatPlane eye_distance, blur_tmp;  // the blurs'
     std::vector<float> seed_noise_rows; // the seed method's noise tile repeated along a row
+    // The horizon method's slopes of inverse eye distance per pixel (HorizonJob); allocated only
+    // when the method runs.
+    struct HorizonPlanes {
+        FloatPlane inv_dist_dx, inv_dist_dy;
+    } horizon;
 };
 void compute_ao(const GBuffer& gbuffer, const Projection& projection, const SsaoParams& params,
                 SimdPath path, int threads, FloatPlane& out, SsaoWorkspace& workspace);

@@ -1,0 +1,108 @@
+// `ssao_report methods`: every AO method's error against the ray-traced reference beside its time,
+// and the project's screen-space limit (the horizon method converged: many slices and steps, no
+// blur), on each scene and size.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "report.h"
+#include "ssao/core/parallel.h"
+
+namespace ssao::report {
+
+namespace {
+
+struct MethodConfig {
+    std::string name;
+    SsaoParams params; // radius set per scene
+};
+
+std::vector<MethodConfig> method_configs() {
+    std::vector<MethodConfig> c;
+    {
+        SsaoParams p; // the seed method at its default preset
+        c.push_back({"seed 8, box", p});
+    }
+    for (const auto& [slices, steps] :
+         std::vector<std::pair<int, int>>{{1, 4}, {1, 8}, {2, 4}, {2, 8}, {4, 8}})
+        for (int power : {1, 2})
+            for (BlurMode b : {BlurMode::none, BlurMode::box, BlurMode::depth}) {
+                SsaoParams p;
+                p.method = AoMethod::horizon;
+                p.horizon.slices = slices;
+                p.horizon.steps = steps;
+                p.horizon.spacing_power = power;
+                p.blur.mode = b;
+                c.push_back(
+                    {fmt("horizon %dx%d spacing^%d, %s", slices, steps, power, to_string(b)), p});
+            }
+    SsaoParams limit;
+    limit.method = AoMethod::horizon;
+    limit.horizon.slices = 32;
+    limit.horizon.steps = 32;
+    limit.blur.mode = BlurMode::none;
+    c.push_back({"screen-space limit (horizon 32x32, no blur)", limit});
+    return c;
+}
+
+} // namespace
+
+int run_methods(const Options& opt) {
+    const int threads = hardware_threads();
+    std::string md = "# AO methods against the ray-traced reference\n\n" + machine_description() +
+                     "\n\nCommand: `" + opt.command_line + "`\n\n";
+    for (const auto& [w, h] : opt.sizes) {
+        md += fmt("## %dx%d, %d threads, SIMD path %s\n\n", w, h, threads,
+                  to_string(resolve_simd_path(SimdPath::automatic)));
+        md += "| scene | method | RMSE | bias | mean occlusion ours / ray traced | SSAO + blur ms "
+              "|\n|---|---|---|---|---|---|\n";
+        for (const std::string& name : scene_names(opt)) {
+            const LoadedScene s = load(opt, name);
+            const reference::RayTracer tracer(s.scene.mesh, threads);
+            const Camera cam = sized(s.scene.camera, w, h);
+            const GBuffer g = gbuffer_for(s.scene, cam, threads);
+            const Projection proj = make_projection(projection_matrix(cam));
+            const float radius = radius_for(s, opt.radius_fraction);
+            const SsaoParams defaults;
+            const int power = defaults.occlusion.falloff_power;
+            const FloatPlane rt_a = raytraced(tracer, cam, g, opt, radius, power, opt.rays / 2, 0);
+            const FloatPlane rt_b = raytraced(tracer, cam, g, opt, radius, power, opt.rays / 2, 1);
+            FloatPlane rt(w, h);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) rt.at(x, y) = 0.5f * (rt_a.at(x, y) + rt_b.at(x, y));
+            const double rt_occlusion = 1.0 - [&] {
+                double sum = 0;
+                uint64_t n = 0;
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x)
+                        if (g.prim_id.at(x, y) != kNoPrimitive) sum += rt.at(x, y), ++n;
+                return n ? sum / double(n) : 1.0;
+            }();
+            for (const MethodConfig& c : method_configs()) {
+                SsaoParams p = c.params;
+                p.occlusion.radius = radius;
+                SsaoWorkspace ws;
+                FloatPlane raw, ao;
+                std::vector<double> ms;
+                for (int run = 0; run < opt.runs; ++run) {
+                    const double t0 = now_ms();
+                    compute_ao(g, proj, p, SimdPath::automatic, threads, raw, ws);
+                    blur_ao(raw, g, proj, p, SimdPath::automatic, threads, ao, ws);
+                    ms.push_back(now_ms() - t0);
+                }
+                const reference::ErrorStats e = reference::compare_foreground(ao, rt, g);
+                const double occlusion = rt_occlusion - e.bias;
+                md += fmt("| %s | %s | %.4f | %+.4f | %.4f / %.4f | %.1f |\n", name.c_str(),
+                          c.name.c_str(), e.rmse, e.bias, occlusion, rt_occlusion, median(ms));
+                progress("  %s %dx%d %s: RMSE %.4f bias %+.4f occlusion %.4f / %.4f, %.1f ms",
+                         name.c_str(), w, h, c.name.c_str(), e.rmse, e.bias, occlusion,
+                         rt_occlusion, median(ms));
+            }
+        }
+        md += "\n";
+    }
+    write_text(opt.out / "methods.md", md);
+    return 0;
+}
+
+} // namespace ssao::report

@@ -1,0 +1,166 @@
+// The horizon method's scalar reference, one pixel at a time: the oracle its SIMD twin
+// (horizon_simd.inl) is tested against bit for bit, so every expression fixes an order of
+// operations. No FMA (-ffp-contract=off), no approximate reciprocals, no libm: acos, atan2, sin and
+// cos are the project's own (ssao/core/det_math.h).
+//
+// It estimates the integral the ray-traced reference computes (reference/README.md):
+//   AO = 1 - (1/pi) * integral over the hemisphere about n of w(t) cos(theta),
+// with w(t) = (1 - t/R)^p for the first hit at t < R. As in GTAO (Jimenez et al. 2016), the
+// hemisphere is cut into slices through the view vector v; in a slice a direction is its angle h
+// from v, the projected normal makes the angle gamma with v, and the cosine-weighted measure of the
+// directions between 0 and h is (their eq. 10)
+//   a(h) = (-cos(2h - gamma) + cos(gamma) + 2 h sin(gamma)) / 4,
+// so a whole unoccluded slice weighs a(gamma + pi/2) + a(gamma - pi/2) = cos(gamma) + gamma
+// sin(gamma) times the projected normal's length. Marching each side of the slice outwards, every
+// depth sample that rises above the horizon found so far hides the arc between the two horizons;
+// that arc's first hit is the sample, so it is weighted by w at the sample's distance (not a lerp
+// of the horizon cosine), which is the reference's (1 - t/R)^p.
+#include "path_abi.h"
+#include "ssao/core/det_math.h"
+
+namespace ssao::detail {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+constexpr float kHalfPi = 1.57079632679489661923f;
+
+struct Vec3 {
+    float x, y, z;
+};
+// Left-to-right sums: the order the SIMD twin uses.
+inline float dot3(const Vec3& a, const Vec3& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline Vec3 scale3(const Vec3& v, float s) {
+    return {v.x * s, v.y * s, v.z * s};
+}
+
+// a(h) above, with cos(2h - gamma) = cos 2h cos gamma + sin 2h sin gamma from cos h and sin h.
+inline float arc_measure(float h, float cos_h, float sin_h, float cos_g, float sin_g) {
+    const float cos_2h = 2.0f * cos_h * cos_h - 1.0f;
+    const float sin_2h = 2.0f * sin_h * cos_h;
+    const float cos_2h_g = cos_2h * cos_g + sin_2h * sin_g;
+    return 0.25f * ((cos_g - cos_2h_g) + 2.0f * h * sin_g);
+}
+
+// (1 - t/R)^p; the caller has t < R.
+inline float occlusion_falloff(const HorizonJob& j, float distance) {
+    const float base = 1.0f - distance * j.inv_radius;
+    float w = 1.0f;
+    for (int i = 0; i < j.falloff_power; ++i) w = w * base;
+    return w;
+}
+
+float ambient_occlusion(const HorizonJob& j, int x, int y) {
+    const size_t at = size_t(y) * j.stride + size_t(x);
+    if (!(j.depth[at] < 1.0f)) return 1.0f; // background: nothing to occlude
+
+    // F in eye space (the seed method's set-up, same bits), and its geometric normal from the
+    // pixel's screen-space plane: with rd = 1 / distance = n . r(q) / c along the view ray r(q) of
+    // window point q, the steps of rd per pixel are n_x 2 / (W P00) and n_y 2 / (H P11) over c.
+    const float dist = j.eye_inv_w[at];
+    const float v_tex = (float(y) + 0.5f) / float(j.height);
+    const float ndc_y_inv_p11 = (v_tex * 2.0f - 1.0f) * j.inv_p11;
+    const float ndc_x_inv_p00 = j.ndc_x_inv_p00[x];
+    const Vec3 p = {ndc_x_inv_p00 * dist, ndc_y_inv_p11 * dist, -dist};
+    Vec3 n;
+    n.x = j.inv_dist_dx[at] * j.half_width_p00;
+    n.y = j.inv_dist_dy[at] * j.half_height_p11;
+    const float rd_centre =
+        inv_eye_distance_at_ndc_depth(j.depth[at] * 2.0f - 1.0f, j.inv_p32, j.p22_over_p32);
+    n.z = (n.x * ndc_x_inv_p00 + n.y * ndc_y_inv_p11) - rd_centre;
+    n = scale3(n, 1.0f / __builtin_sqrtf(dot3(n, n)));
+    if (dot3(n, p) > 0.0f) n = {-n.x, -n.y, -n.z}; // face the viewer
+    const Vec3 v = scale3(p, -1.0f / __builtin_sqrtf(dot3(p, p)));
+
+    // The radius projected to the screen at F's distance, in pixels.
+    const float radius_px = j.radius * j.half_height_p11 / dist;
+    const uint32_t hash_slice = pixel_hash(uint32_t(x), uint32_t(y), j.seed);
+    const uint32_t hash_step = pixel_hash(uint32_t(x), uint32_t(y), j.seed ^ 0x5bd1e995u);
+    const float xi_slice = float(hash_slice >> 8) * 0x1.0p-24f;
+    const float xi_step = float(hash_step >> 8) * 0x1.0p-24f;
+    const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
+
+    float occluded = 0.0f, total = 0.0f;
+    for (int s = 0; s < j.slices; ++s) {
+        // The slice: screen direction (cos phi, sin phi), which is also its eye-space direction
+        // parallel to the image plane, and u, its unit direction in the slice orthogonal to v.
+        const float phi = (float(s) + xi_slice) * (kPi / float(j.slices));
+        float cos_phi, sin_phi;
+        sincos_deterministic(phi, sin_phi, cos_phi);
+        const float dir_v = cos_phi * v.x + sin_phi * v.y;
+        Vec3 u = {cos_phi - dir_v * v.x, sin_phi - dir_v * v.y, 0.0f - dir_v * v.z};
+        u = scale3(u, 1.0f / __builtin_sqrtf(dot3(u, u)));
+        const float n_u = dot3(n, u), n_v = dot3(n, v);
+        const float projected = __builtin_sqrtf(n_u * n_u + n_v * n_v);
+        if (!(projected > 0.0f)) continue; // the normal is the slice's axis: the slice weighs 0
+        const float cos_g = n_v / projected, sin_g = n_u / projected;
+        const float gamma = atan2_deterministic(n_u, n_v);
+
+        float slice_occluded = 0.0f, slice_total = 0.0f;
+        for (int side = 0; side < 2; ++side) {
+            const bool positive = side == 0; // towards +(cos phi, sin phi): h > 0
+            // The horizon starts at the tangent plane, h = gamma +- pi/2.
+            float h_cur = positive ? gamma + kHalfPi : gamma - kHalfPi;
+            const float cos_lim = positive ? -sin_g : sin_g;
+            const float sin_lim = positive ? cos_g : -cos_g;
+            float a_cur = arc_measure(h_cur, cos_lim, sin_lim, cos_g, sin_g);
+            slice_total = slice_total + a_cur;
+            for (int k = 0; k < j.steps; ++k) {
+                float fraction = (float(k) + xi_step) / float(j.steps);
+                if (j.quadratic_spacing) fraction = fraction * fraction;
+                const float offset = fraction * radius_px;
+                const float signed_offset = positive ? offset : -offset;
+                const float qx = cx + signed_offset * cos_phi, qy = cy + signed_offset * sin_phi;
+                // Off screen: no depth to test, unoccluded (as the seed method's borders).
+                if (!(qx >= 0.0f && qx < float(j.width) && qy >= 0.0f && qy < float(j.height)))
+                    continue;
+                // Plane fetch: the texel's surface plane intersected with q's view ray.
+                const float tx = __builtin_floorf(qx), ty = __builtin_floorf(qy);
+                const size_t t_at = size_t(ty) * j.stride + size_t(tx);
+                const float depth_texel = j.depth[t_at];
+                if (!(depth_texel < 1.0f)) continue; // background
+                const float rd_texel = inv_eye_distance_at_ndc_depth(depth_texel * 2.0f - 1.0f,
+                                                                     j.inv_p32, j.p22_over_p32);
+                const float rd = (rd_texel + j.inv_dist_dx[t_at] * (qx - (tx + 0.5f))) +
+                                 j.inv_dist_dy[t_at] * (qy - (ty + 0.5f));
+                if (!(rd > 0.0f)) continue;
+                const float sample_dist = 1.0f / rd;
+                const float ndc_x = qx * j.two_over_width - 1.0f;
+                const float ndc_y = qy * j.two_over_height - 1.0f;
+                const Vec3 sample = {ndc_x * j.inv_p00 * sample_dist,
+                                     ndc_y * j.inv_p11 * sample_dist, -sample_dist};
+                const Vec3 d = {sample.x - p.x, sample.y - p.y, sample.z - p.z};
+                const float t2 = dot3(d, d);
+                // Within R, and above F's tangent plane by the bias (no self-occlusion).
+                if (!(t2 < j.radius2) || !(dot3(d, n) > j.bias_eye)) continue;
+                const float t = __builtin_sqrtf(t2);
+                float cos_h = dot3(d, v) / t;
+                cos_h = cos_h > 1.0f ? 1.0f : cos_h < -1.0f ? -1.0f : cos_h;
+                const float sin_abs = __builtin_sqrtf(1.0f - cos_h * cos_h);
+                const float h_abs = acos_deterministic(cos_h);
+                const float h = positive ? h_abs : -h_abs;
+                if (!(positive ? h < h_cur : h > h_cur)) continue; // below the horizon so far
+                const float a = arc_measure(h, cos_h, positive ? sin_abs : -sin_abs, cos_g, sin_g);
+                slice_occluded = slice_occluded + occlusion_falloff(j, t) * (a_cur - a);
+                h_cur = h;
+                a_cur = a;
+            }
+        }
+        occluded = occluded + projected * slice_occluded;
+        total = total + projected * slice_total;
+    }
+    return total > 0.0f ? 1.0f - occluded / total : 1.0f;
+}
+
+} // namespace
+
+void horizon_rows_reference(const HorizonJob& j, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+        float* out = j.out + size_t(y) * j.stride;
+        for (int x = 0; x < j.width; ++x) out[x] = ambient_occlusion(j, x, y);
+    }
+}
+
+} // namespace ssao::detail

@@ -1,0 +1,191 @@
+// The horizon method's SIMD twin of horizon_reference.cpp, written once against `Lanes` (simd.h)
+// and included by one translation unit per ISA. Each block mirrors the reference line for line, in
+// the same order of operations; where the reference skips (`continue`), the twin masks the lanes
+// and adds exactly 0, which leaves every sum's bits as they were (no sum here is ever -0). The
+// transcendentals are det_math_lanes.h's templates, whose scalar instances the reference calls.
+#include "path_abi.h"
+#include "simd.h"
+#include "ssao/core/det_math_lanes.h"
+
+namespace ssao::detail {
+namespace {
+
+namespace horizon {
+
+using L = Lanes;
+using F = L::F;
+using M = L::M;
+using I = L::I;
+
+constexpr float kPi = 3.14159265358979323846f;
+constexpr float kHalfPi = 1.57079632679489661923f;
+
+struct Vec3 {
+    F x, y, z;
+};
+inline F dot3(const Vec3& a, const Vec3& b) {
+    return L::add(L::add(L::mul(a.x, b.x), L::mul(a.y, b.y)), L::mul(a.z, b.z));
+}
+inline Vec3 scale3(const Vec3& v, F s) {
+    return {L::mul(v.x, s), L::mul(v.y, s), L::mul(v.z, s)};
+}
+
+inline F arc_measure(F h, F cos_h, F sin_h, F cos_g, F sin_g) {
+    const F two = L::set1(2.0f);
+    const F cos_2h = L::sub(L::mul(L::mul(two, cos_h), cos_h), L::set1(1.0f));
+    const F sin_2h = L::mul(L::mul(two, sin_h), cos_h);
+    const F cos_2h_g = L::add(L::mul(cos_2h, cos_g), L::mul(sin_2h, sin_g));
+    return L::mul(L::set1(0.25f), L::add(L::sub(cos_g, cos_2h_g), L::mul(L::mul(two, h), sin_g)));
+}
+
+// inv_eye_distance_at_ndc_depth (path_abi.h), lane by lane.
+inline F inv_eye_distance(const HorizonJob& j, F depth) {
+    const F ndc_z = L::sub(L::mul(depth, L::set1(2.0f)), L::set1(1.0f));
+    return L::add(L::mul(ndc_z, L::set1(j.inv_p32)), L::set1(j.p22_over_p32));
+}
+
+inline F occlusion_falloff(const HorizonJob& j, F distance) {
+    const F base = L::sub(L::set1(1.0f), L::mul(distance, L::set1(j.inv_radius)));
+    F w = L::set1(1.0f);
+    for (int i = 0; i < j.falloff_power; ++i) w = L::mul(w, base);
+    return w;
+}
+
+inline I pixel_hash(I x, uint32_t y, uint32_t seed) {
+    I h = L::ixor(L::imul(x, L::iset1(0x9e3779b1u)), L::iset1((y * 0x85ebca77u) ^ seed));
+    h = L::ixor(h, L::isrl<16>(h));
+    h = L::imul(h, L::iset1(0x7feb352du));
+    h = L::ixor(h, L::isrl<15>(h));
+    h = L::imul(h, L::iset1(0x846ca68bu));
+    h = L::ixor(h, L::isrl<16>(h));
+    return h;
+}
+
+// One group of L::kWidth pixels of row y from x0.
+inline F group_ao(const HorizonJob& j, int x0, int y) {
+    const F one = L::set1(1.0f), zero = L::zero(), half = L::set1(0.5f);
+    const size_t at = size_t(y) * j.stride + size_t(x0);
+    const F depth = L::load(j.depth + at);
+    const M foreground = L::lt(depth, one);
+    if (!L::any(foreground)) return one;
+
+    const F dist = L::load(j.eye_inv_w + at);
+    const float v_tex = (float(y) + 0.5f) / float(j.height);
+    const float ndc_y_inv_p11 = (v_tex * 2.0f - 1.0f) * j.inv_p11;
+    const F ndc_x_inv_p00 = L::load(j.ndc_x_inv_p00 + size_t(x0));
+    const Vec3 p = {L::mul(ndc_x_inv_p00, dist), L::mul(L::set1(ndc_y_inv_p11), dist),
+                    L::neg(dist)};
+    Vec3 n;
+    n.x = L::mul(L::load(j.inv_dist_dx + at), L::set1(j.half_width_p00));
+    n.y = L::mul(L::load(j.inv_dist_dy + at), L::set1(j.half_height_p11));
+    n.z = L::sub(L::add(L::mul(n.x, ndc_x_inv_p00), L::mul(n.y, L::set1(ndc_y_inv_p11))),
+                 inv_eye_distance(j, depth));
+    n = scale3(n, L::div(one, L::sqrt(dot3(n, n))));
+    const M away = L::gt(dot3(n, p), zero);
+    n = {L::select(away, L::neg(n.x), n.x), L::select(away, L::neg(n.y), n.y),
+         L::select(away, L::neg(n.z), n.z)};
+    const Vec3 v = scale3(p, L::div(L::set1(-1.0f), L::sqrt(dot3(p, p))));
+
+    const F radius_px = L::div(L::set1(j.radius * j.half_height_p11), dist);
+    const I xs = L::iadd(L::iset1(uint32_t(x0)), L::iota_i());
+    const I hash_slice = pixel_hash(xs, uint32_t(y), j.seed);
+    const I hash_step = pixel_hash(xs, uint32_t(y), j.seed ^ 0x5bd1e995u);
+    const F xi_slice = L::mul(L::from_int(L::isrl<8>(hash_slice)), L::set1(0x1.0p-24f));
+    const F xi_step = L::mul(L::from_int(L::isrl<8>(hash_step)), L::set1(0x1.0p-24f));
+    const F cx = L::add(L::from_int(xs), half), cy = L::set1(float(y) + 0.5f);
+    const F width = L::set1(float(j.width)), height = L::set1(float(j.height));
+
+    F occluded = zero, total = zero;
+    for (int s = 0; s < j.slices; ++s) {
+        const F phi = L::mul(L::add(L::set1(float(s)), xi_slice), L::set1(kPi / float(j.slices)));
+        F cos_phi, sin_phi;
+        det::sincos<L>(phi, sin_phi, cos_phi);
+        const F dir_v = L::add(L::mul(cos_phi, v.x), L::mul(sin_phi, v.y));
+        Vec3 u = {L::sub(cos_phi, L::mul(dir_v, v.x)), L::sub(sin_phi, L::mul(dir_v, v.y)),
+                  L::sub(zero, L::mul(dir_v, v.z))};
+        u = scale3(u, L::div(one, L::sqrt(dot3(u, u))));
+        const F n_u = dot3(n, u), n_v = dot3(n, v);
+        const F projected = L::sqrt(L::add(L::mul(n_u, n_u), L::mul(n_v, n_v)));
+        const M slice_valid = L::mand(foreground, L::gt(projected, zero));
+        if (!L::any(slice_valid)) continue;
+        const F cos_g = L::div(n_v, projected), sin_g = L::div(n_u, projected);
+        const F gamma = det::atan2<L>(n_u, n_v);
+
+        F slice_occluded = zero, slice_total = zero;
+        for (int side = 0; side < 2; ++side) {
+            const bool positive = side == 0;
+            F h_cur = positive ? L::add(gamma, L::set1(kHalfPi)) : L::sub(gamma, L::set1(kHalfPi));
+            const F cos_lim = positive ? L::neg(sin_g) : sin_g;
+            const F sin_lim = positive ? cos_g : L::neg(cos_g);
+            F a_cur = arc_measure(h_cur, cos_lim, sin_lim, cos_g, sin_g);
+            slice_total = L::add(slice_total, a_cur);
+            for (int k = 0; k < j.steps; ++k) {
+                F fraction = L::div(L::add(L::set1(float(k)), xi_step), L::set1(float(j.steps)));
+                if (j.quadratic_spacing) fraction = L::mul(fraction, fraction);
+                const F offset = L::mul(fraction, radius_px);
+                const F signed_offset = positive ? offset : L::neg(offset);
+                const F qx = L::add(cx, L::mul(signed_offset, cos_phi));
+                const F qy = L::add(cy, L::mul(signed_offset, sin_phi));
+                M m = L::mand(L::mand(L::ge(qx, zero), L::lt(qx, width)),
+                              L::mand(L::ge(qy, zero), L::lt(qy, height)));
+                m = L::mand(m, slice_valid);
+                if (!L::any(m)) continue;
+                const F tx = L::floor(qx), ty = L::floor(qy);
+                // Masked lanes load index 0 (in bounds), as the gathers require.
+                const I index = L::imul_add(L::to_int(L::select(m, ty, zero)), int(j.stride),
+                                            L::to_int(L::select(m, tx, zero)));
+                const F depth_texel = L::gather(j.depth, index, m, one);
+                m = L::mand(m, L::lt(depth_texel, one));
+                if (!L::any(m)) continue;
+                const F rd_texel = inv_eye_distance(j, depth_texel);
+                const F slope_x = L::gather(j.inv_dist_dx, index, m, zero);
+                const F slope_y = L::gather(j.inv_dist_dy, index, m, zero);
+                const F rd = L::add(L::add(rd_texel, L::mul(slope_x, L::sub(qx, L::add(tx, half)))),
+                                    L::mul(slope_y, L::sub(qy, L::add(ty, half))));
+                m = L::mand(m, L::gt(rd, zero));
+                const F sample_dist = L::div(one, rd);
+                const F ndc_x = L::sub(L::mul(qx, L::set1(j.two_over_width)), one);
+                const F ndc_y = L::sub(L::mul(qy, L::set1(j.two_over_height)), one);
+                const Vec3 d = {L::sub(L::mul(L::mul(ndc_x, L::set1(j.inv_p00)), sample_dist), p.x),
+                                L::sub(L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), sample_dist), p.y),
+                                L::sub(L::neg(sample_dist), p.z)};
+                const F t2 = dot3(d, d);
+                m = L::mand(m, L::mand(L::lt(t2, L::set1(j.radius2)),
+                                       L::gt(dot3(d, n), L::set1(j.bias_eye))));
+                if (!L::any(m)) continue;
+                const F t = L::sqrt(t2);
+                F cos_h = L::div(dot3(d, v), t);
+                cos_h = L::select(L::gt(cos_h, one), one,
+                                  L::select(L::lt(cos_h, L::set1(-1.0f)), L::set1(-1.0f), cos_h));
+                const F sin_abs = L::sqrt(L::sub(one, L::mul(cos_h, cos_h)));
+                const F h_abs = det::acos<L>(cos_h);
+                const F h = positive ? h_abs : L::neg(h_abs);
+                m = L::mand(m, positive ? L::lt(h, h_cur) : L::gt(h, h_cur));
+                const F a =
+                    arc_measure(h, cos_h, positive ? sin_abs : L::neg(sin_abs), cos_g, sin_g);
+                const F contribution = L::mul(occlusion_falloff(j, t), L::sub(a_cur, a));
+                slice_occluded = L::add(slice_occluded, L::select(m, contribution, zero));
+                h_cur = L::select(m, h, h_cur);
+                a_cur = L::select(m, a, a_cur);
+            }
+        }
+        occluded =
+            L::add(occluded, L::select(slice_valid, L::mul(projected, slice_occluded), zero));
+        total = L::add(total, L::select(slice_valid, L::mul(projected, slice_total), zero));
+    }
+    const F ao = L::select(L::gt(total, zero), L::sub(one, L::div(occluded, total)), one);
+    return L::select(foreground, ao, one);
+}
+
+} // namespace horizon
+
+void horizon_rows(const HorizonJob& j, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+        float* out = j.out + size_t(y) * j.stride;
+        for (int x = 0; x < j.width; x += horizon::L::kWidth)
+            horizon::L::store(out + x, horizon::group_ao(j, x, y));
+    }
+}
+
+} // namespace
+} // namespace ssao::detail

@@ -23,19 +23,37 @@ std::vector<MethodConfig> method_configs() {
         SsaoParams p; // the seed method at its default preset
         c.push_back({"seed 8, box", p});
     }
-    for (const auto& [slices, steps] :
-         std::vector<std::pair<int, int>>{{1, 4}, {1, 8}, {2, 4}, {2, 8}, {4, 8}})
-        for (int power : {1, 2})
-            for (BlurMode b : {BlurMode::none, BlurMode::box, BlurMode::depth}) {
-                SsaoParams p;
-                p.method = AoMethod::horizon;
-                p.horizon.slices = slices;
-                p.horizon.steps = steps;
-                p.horizon.spacing_power = power;
-                p.blur.mode = b;
-                c.push_back(
-                    {fmt("horizon %dx%d spacing^%d, %s", slices, steps, power, to_string(b)), p});
-            }
+    // Slices x steps, step spacing, and the blur (mode, footprint side).
+    struct Variant {
+        int slices, steps, power;
+        BlurMode blur;
+        int blur_size;
+    };
+    const Variant variants[] = {
+        {1, 8, 2, BlurMode::box, 4},    {2, 4, 1, BlurMode::box, 4},
+        {2, 4, 2, BlurMode::box, 4},    {2, 8, 1, BlurMode::none, 0},
+        {2, 8, 2, BlurMode::none, 0},   {2, 8, 2, BlurMode::box, 4},
+        {2, 8, 2, BlurMode::depth, 4},  {2, 8, 2, BlurMode::depth, 3},
+        {2, 8, 2, BlurMode::depth, 2},  {3, 8, 2, BlurMode::depth, 2},
+        {3, 8, 2, BlurMode::depth, 3},  {4, 8, 2, BlurMode::none, 0},
+        {4, 8, 2, BlurMode::depth, 2},  {4, 8, 2, BlurMode::depth, 3},
+        {2, 12, 2, BlurMode::depth, 2}, {2, 16, 2, BlurMode::depth, 2},
+        {4, 16, 2, BlurMode::none, 0},  {8, 8, 2, BlurMode::none, 0},
+    };
+    for (const Variant& v : variants) {
+        SsaoParams p;
+        p.method = AoMethod::horizon;
+        p.horizon.slices = v.slices;
+        p.horizon.steps = v.steps;
+        p.horizon.spacing_power = v.power;
+        p.blur.mode = v.blur;
+        p.blur.size = v.blur_size;
+        c.push_back({v.blur == BlurMode::none
+                         ? fmt("horizon %dx%d spacing^%d, no blur", v.slices, v.steps, v.power)
+                         : fmt("horizon %dx%d spacing^%d, %s blur %d", v.slices, v.steps, v.power,
+                               to_string(v.blur), v.blur_size),
+                     p});
+    }
     SsaoParams limit;
     limit.method = AoMethod::horizon;
     limit.horizon.slices = 32;

@@ -101,12 +101,17 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
         float slice_occluded = 0.0f, slice_total = 0.0f;
         for (int side = 0; side < 2; ++side) {
             const bool positive = side == 0; // towards +(cos phi, sin phi): h > 0
-            // The horizon starts at the tangent plane, h = gamma +- pi/2.
-            float h_cur = positive ? gamma + kHalfPi : gamma - kHalfPi;
+            // The horizon starts at the tangent plane, h = gamma +- pi/2; it is tracked by its
+            // cosine (h rises towards v on either side, so a higher horizon has a larger cos h).
+            const float h_lim = positive ? gamma + kHalfPi : gamma - kHalfPi;
             const float cos_lim = positive ? -sin_g : sin_g;
             const float sin_lim = positive ? cos_g : -cos_g;
-            float a_cur = arc_measure(h_cur, cos_lim, sin_lim, cos_g, sin_g);
+            float cos_cur = cos_lim;
+            float a_cur = arc_measure(h_lim, cos_lim, sin_lim, cos_g, sin_g);
             slice_total = slice_total + a_cur;
+            // Distance of the previous step's surface point: the newly hidden arc's first hits
+            // lie on the surface between the previous step and this one.
+            float t_prev = 0.0f;
             for (int k = 0; k < j.steps; ++k) {
                 float fraction = (float(k) + xi_step) / float(j.steps);
                 if (j.quadratic_spacing) fraction = fraction * fraction;
@@ -133,18 +138,23 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
                                      ndc_y * j.inv_p11 * sample_dist, -sample_dist};
                 const Vec3 d = {sample.x - p.x, sample.y - p.y, sample.z - p.z};
                 const float t2 = dot3(d, d);
+                const float t = __builtin_sqrtf(t2);
+                const float t_before = t_prev < t ? t_prev : t;
+                t_prev = t;
                 // Within R, and above F's tangent plane by the bias (no self-occlusion).
                 if (!(t2 < j.radius2) || !(dot3(d, n) > j.bias_eye)) continue;
-                const float t = __builtin_sqrtf(t2);
                 float cos_h = dot3(d, v) / t;
                 cos_h = cos_h > 1.0f ? 1.0f : cos_h < -1.0f ? -1.0f : cos_h;
+                if (!(cos_h > cos_cur)) continue; // not above the horizon so far
                 const float sin_abs = __builtin_sqrtf(1.0f - cos_h * cos_h);
                 const float h_abs = acos_deterministic(cos_h);
                 const float h = positive ? h_abs : -h_abs;
-                if (!(positive ? h < h_cur : h > h_cur)) continue; // below the horizon so far
                 const float a = arc_measure(h, cos_h, positive ? sin_abs : -sin_abs, cos_g, sin_g);
-                slice_occluded = slice_occluded + occlusion_falloff(j, t) * (a_cur - a);
-                h_cur = h;
+                // The hidden arc's hits are spread between the two steps: w at their mean
+                // distance (for w linear in t, the mean of w over a uniform spread).
+                const float t_hit = 0.5f * (t_before + t);
+                slice_occluded = slice_occluded + occlusion_falloff(j, t_hit) * (a_cur - a);
+                cos_cur = cos_h;
                 a_cur = a;
             }
         }

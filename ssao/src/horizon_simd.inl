@@ -114,11 +114,14 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
         F slice_occluded = zero, slice_total = zero;
         for (int side = 0; side < 2; ++side) {
             const bool positive = side == 0;
-            F h_cur = positive ? L::add(gamma, L::set1(kHalfPi)) : L::sub(gamma, L::set1(kHalfPi));
+            const F h_lim =
+                positive ? L::add(gamma, L::set1(kHalfPi)) : L::sub(gamma, L::set1(kHalfPi));
             const F cos_lim = positive ? L::neg(sin_g) : sin_g;
             const F sin_lim = positive ? cos_g : L::neg(cos_g);
-            F a_cur = arc_measure(h_cur, cos_lim, sin_lim, cos_g, sin_g);
+            F cos_cur = cos_lim;
+            F a_cur = arc_measure(h_lim, cos_lim, sin_lim, cos_g, sin_g);
             slice_total = L::add(slice_total, a_cur);
+            F t_prev = zero;
             for (int k = 0; k < j.steps; ++k) {
                 F fraction = L::div(L::add(L::set1(float(k)), xi_step), L::set1(float(j.steps)));
                 if (j.quadratic_spacing) fraction = L::mul(fraction, fraction);
@@ -150,22 +153,26 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
                                 L::sub(L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), sample_dist), p.y),
                                 L::sub(L::neg(sample_dist), p.z)};
                 const F t2 = dot3(d, d);
+                const F t = L::sqrt(t2);
+                const F t_before = L::select(L::lt(t_prev, t), t_prev, t);
+                t_prev = L::select(m, t, t_prev);
                 m = L::mand(m, L::mand(L::lt(t2, L::set1(j.radius2)),
                                        L::gt(dot3(d, n), L::set1(j.bias_eye))));
                 if (!L::any(m)) continue;
-                const F t = L::sqrt(t2);
                 F cos_h = L::div(dot3(d, v), t);
                 cos_h = L::select(L::gt(cos_h, one), one,
                                   L::select(L::lt(cos_h, L::set1(-1.0f)), L::set1(-1.0f), cos_h));
+                m = L::mand(m, L::gt(cos_h, cos_cur));
+                if (!L::any(m)) continue; // no lane rises: acos and the arc are not needed
                 const F sin_abs = L::sqrt(L::sub(one, L::mul(cos_h, cos_h)));
                 const F h_abs = det::acos<L>(cos_h);
                 const F h = positive ? h_abs : L::neg(h_abs);
-                m = L::mand(m, positive ? L::lt(h, h_cur) : L::gt(h, h_cur));
                 const F a =
                     arc_measure(h, cos_h, positive ? sin_abs : L::neg(sin_abs), cos_g, sin_g);
-                const F contribution = L::mul(occlusion_falloff(j, t), L::sub(a_cur, a));
+                const F t_hit = L::mul(half, L::add(t_before, t));
+                const F contribution = L::mul(occlusion_falloff(j, t_hit), L::sub(a_cur, a));
                 slice_occluded = L::add(slice_occluded, L::select(m, contribution, zero));
-                h_cur = L::select(m, h, h_cur);
+                cos_cur = L::select(m, cos_h, cos_cur);
                 a_cur = L::select(m, a, a_cur);
             }
         }

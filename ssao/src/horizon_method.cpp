@@ -75,6 +75,7 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     j.out = out.data();
     j.slices = hp.slices;
     j.steps = hp.steps;
+    j.inv_steps = 1.0f / float(hp.steps);
     j.quadratic_spacing = hp.spacing_power == 2;
     j.seed = uint32_t(hp.seed) ^ uint32_t(hp.seed >> 32);
     j.inv_p00 = proj.inv_p00;

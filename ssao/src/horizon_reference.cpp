@@ -98,7 +98,7 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
         const float cos_g = n_v / projected, sin_g = n_u / projected;
         const float gamma = atan2_deterministic(n_u, n_v);
 
-        float slice_occluded = 0.0f, slice_total = 0.0f;
+        float side_occluded[2] = {0.0f, 0.0f}, side_total[2];
         for (int side = 0; side < 2; ++side) {
             const bool positive = side == 0; // towards +(cos phi, sin phi): h > 0
             // The horizon starts at the tangent plane, h = gamma +- pi/2; it is tracked by its
@@ -108,12 +108,12 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
             const float sin_lim = positive ? cos_g : -cos_g;
             float cos_cur = cos_lim;
             float a_cur = arc_measure(h_lim, cos_lim, sin_lim, cos_g, sin_g);
-            slice_total = slice_total + a_cur;
+            side_total[side] = a_cur;
             // Distance of the previous step's surface point: the newly hidden arc's first hits
             // lie on the surface between the previous step and this one.
             float t_prev = 0.0f;
             for (int k = 0; k < j.steps; ++k) {
-                float fraction = (float(k) + xi_step) / float(j.steps);
+                float fraction = (float(k) + xi_step) * j.inv_steps;
                 if (j.quadratic_spacing) fraction = fraction * fraction;
                 const float offset = fraction * radius_px;
                 const float signed_offset = positive ? offset : -offset;
@@ -153,11 +153,14 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
                 // The hidden arc's hits are spread between the two steps: w at their mean
                 // distance (for w linear in t, the mean of w over a uniform spread).
                 const float t_hit = 0.5f * (t_before + t);
-                slice_occluded = slice_occluded + occlusion_falloff(j, t_hit) * (a_cur - a);
+                side_occluded[side] =
+                    side_occluded[side] + occlusion_falloff(j, t_hit) * (a_cur - a);
                 cos_cur = cos_h;
                 a_cur = a;
             }
         }
+        const float slice_occluded = side_occluded[0] + side_occluded[1];
+        const float slice_total = side_total[0] + side_total[1];
         occluded = occluded + projected * slice_occluded;
         total = total + projected * slice_total;
     }

@@ -61,6 +61,89 @@ inline I pixel_hash(I x, uint32_t y, uint32_t seed) {
     return h;
 }
 
+// What a step needs of its pixel group and of its slice.
+struct PixelFrame {
+    Vec3 p, n, v;
+    F cx, cy;
+};
+struct Slice {
+    F cos_phi, sin_phi, cos_g, sin_g;
+    M valid;
+};
+// One side of a slice: its horizon (by its cosine and arc measure), the previous step's distance,
+// the occlusion found so far.
+struct Side {
+    bool positive;
+    F a_lim, cos_cur, a_cur, t_prev, occluded;
+};
+
+inline Side start_side(bool positive, F gamma, F cos_g, F sin_g) {
+    Side side;
+    side.positive = positive;
+    const F h_lim = positive ? L::add(gamma, L::set1(kHalfPi)) : L::sub(gamma, L::set1(kHalfPi));
+    const F cos_lim = positive ? L::neg(sin_g) : sin_g;
+    const F sin_lim = positive ? cos_g : L::neg(cos_g);
+    side.a_lim = arc_measure(h_lim, cos_lim, sin_lim, cos_g, sin_g);
+    side.cos_cur = cos_lim;
+    side.a_cur = side.a_lim;
+    side.t_prev = L::zero();
+    side.occluded = L::zero();
+    return side;
+}
+
+// One step of one side, `signed_offset` pixels from the pixel centre along the slice.
+inline void march_step(const HorizonJob& j, const PixelFrame& px, const Slice& sl, F signed_offset,
+                       Side& side) {
+    const F one = L::set1(1.0f), zero = L::zero(), half = L::set1(0.5f);
+    const F qx = L::add(px.cx, L::mul(signed_offset, sl.cos_phi));
+    const F qy = L::add(px.cy, L::mul(signed_offset, sl.sin_phi));
+    M m = L::mand(L::mand(L::ge(qx, zero), L::lt(qx, L::set1(float(j.width)))),
+                  L::mand(L::ge(qy, zero), L::lt(qy, L::set1(float(j.height)))));
+    m = L::mand(m, sl.valid);
+    if (!L::any(m)) return;
+    const F tx = L::floor(qx), ty = L::floor(qy);
+    // Masked lanes load index 0 (in bounds), as the gathers require.
+    const I index = L::imul_add(L::to_int(L::select(m, ty, zero)), int(j.stride),
+                                L::to_int(L::select(m, tx, zero)));
+    const F depth_texel = L::gather(j.depth, index, m, one);
+    m = L::mand(m, L::lt(depth_texel, one));
+    if (!L::any(m)) return;
+    const F rd_texel = inv_eye_distance(j, depth_texel);
+    const F slope_x = L::gather(j.inv_dist_dx, index, m, zero);
+    const F slope_y = L::gather(j.inv_dist_dy, index, m, zero);
+    const F rd = L::add(L::add(rd_texel, L::mul(slope_x, L::sub(qx, L::add(tx, half)))),
+                        L::mul(slope_y, L::sub(qy, L::add(ty, half))));
+    m = L::mand(m, L::gt(rd, zero));
+    const F sample_dist = L::div(one, rd);
+    const F ndc_x = L::sub(L::mul(qx, L::set1(j.two_over_width)), one);
+    const F ndc_y = L::sub(L::mul(qy, L::set1(j.two_over_height)), one);
+    const Vec3 d = {L::sub(L::mul(L::mul(ndc_x, L::set1(j.inv_p00)), sample_dist), px.p.x),
+                    L::sub(L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), sample_dist), px.p.y),
+                    L::sub(L::neg(sample_dist), px.p.z)};
+    const F t2 = dot3(d, d);
+    const F t = L::sqrt(t2);
+    const F t_before = L::select(L::lt(side.t_prev, t), side.t_prev, t);
+    side.t_prev = L::select(m, t, side.t_prev);
+    m = L::mand(m,
+                L::mand(L::lt(t2, L::set1(j.radius2)), L::gt(dot3(d, px.n), L::set1(j.bias_eye))));
+    if (!L::any(m)) return;
+    F cos_h = L::div(dot3(d, px.v), t);
+    cos_h = L::select(L::gt(cos_h, one), one,
+                      L::select(L::lt(cos_h, L::set1(-1.0f)), L::set1(-1.0f), cos_h));
+    m = L::mand(m, L::gt(cos_h, side.cos_cur));
+    if (!L::any(m)) return; // no lane rises: acos and the arc are not needed
+    const F sin_abs = L::sqrt(L::sub(one, L::mul(cos_h, cos_h)));
+    const F h_abs = det::acos<L>(cos_h);
+    const F h = side.positive ? h_abs : L::neg(h_abs);
+    const F a =
+        arc_measure(h, cos_h, side.positive ? sin_abs : L::neg(sin_abs), sl.cos_g, sl.sin_g);
+    const F t_hit = L::mul(half, L::add(t_before, t));
+    const F contribution = L::mul(occlusion_falloff(j, t_hit), L::sub(side.a_cur, a));
+    side.occluded = L::add(side.occluded, L::select(m, contribution, zero));
+    side.cos_cur = L::select(m, cos_h, side.cos_cur);
+    side.a_cur = L::select(m, a, side.a_cur);
+}
+
 // One group of L::kWidth pixels of row y from x0.
 inline F group_ao(const HorizonJob& j, int x0, int y) {
     const F one = L::set1(1.0f), zero = L::zero(), half = L::set1(0.5f);
@@ -92,8 +175,7 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
     const I hash_step = pixel_hash(xs, uint32_t(y), j.seed ^ 0x5bd1e995u);
     const F xi_slice = L::mul(L::from_int(L::isrl<8>(hash_slice)), L::set1(0x1.0p-24f));
     const F xi_step = L::mul(L::from_int(L::isrl<8>(hash_step)), L::set1(0x1.0p-24f));
-    const F cx = L::add(L::from_int(xs), half), cy = L::set1(float(y) + 0.5f);
-    const F width = L::set1(float(j.width)), height = L::set1(float(j.height));
+    const PixelFrame px{p, n, v, L::add(L::from_int(xs), half), L::set1(float(y) + 0.5f)};
 
     F occluded = zero, total = zero;
     for (int s = 0; s < j.slices; ++s) {
@@ -111,71 +193,20 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
         const F cos_g = L::div(n_v, projected), sin_g = L::div(n_u, projected);
         const F gamma = det::atan2<L>(n_u, n_v);
 
-        F slice_occluded = zero, slice_total = zero;
-        for (int side = 0; side < 2; ++side) {
-            const bool positive = side == 0;
-            const F h_lim =
-                positive ? L::add(gamma, L::set1(kHalfPi)) : L::sub(gamma, L::set1(kHalfPi));
-            const F cos_lim = positive ? L::neg(sin_g) : sin_g;
-            const F sin_lim = positive ? cos_g : L::neg(cos_g);
-            F cos_cur = cos_lim;
-            F a_cur = arc_measure(h_lim, cos_lim, sin_lim, cos_g, sin_g);
-            slice_total = L::add(slice_total, a_cur);
-            F t_prev = zero;
-            for (int k = 0; k < j.steps; ++k) {
-                F fraction = L::div(L::add(L::set1(float(k)), xi_step), L::set1(float(j.steps)));
-                if (j.quadratic_spacing) fraction = L::mul(fraction, fraction);
-                const F offset = L::mul(fraction, radius_px);
-                const F signed_offset = positive ? offset : L::neg(offset);
-                const F qx = L::add(cx, L::mul(signed_offset, cos_phi));
-                const F qy = L::add(cy, L::mul(signed_offset, sin_phi));
-                M m = L::mand(L::mand(L::ge(qx, zero), L::lt(qx, width)),
-                              L::mand(L::ge(qy, zero), L::lt(qy, height)));
-                m = L::mand(m, slice_valid);
-                if (!L::any(m)) continue;
-                const F tx = L::floor(qx), ty = L::floor(qy);
-                // Masked lanes load index 0 (in bounds), as the gathers require.
-                const I index = L::imul_add(L::to_int(L::select(m, ty, zero)), int(j.stride),
-                                            L::to_int(L::select(m, tx, zero)));
-                const F depth_texel = L::gather(j.depth, index, m, one);
-                m = L::mand(m, L::lt(depth_texel, one));
-                if (!L::any(m)) continue;
-                const F rd_texel = inv_eye_distance(j, depth_texel);
-                const F slope_x = L::gather(j.inv_dist_dx, index, m, zero);
-                const F slope_y = L::gather(j.inv_dist_dy, index, m, zero);
-                const F rd = L::add(L::add(rd_texel, L::mul(slope_x, L::sub(qx, L::add(tx, half)))),
-                                    L::mul(slope_y, L::sub(qy, L::add(ty, half))));
-                m = L::mand(m, L::gt(rd, zero));
-                const F sample_dist = L::div(one, rd);
-                const F ndc_x = L::sub(L::mul(qx, L::set1(j.two_over_width)), one);
-                const F ndc_y = L::sub(L::mul(qy, L::set1(j.two_over_height)), one);
-                const Vec3 d = {L::sub(L::mul(L::mul(ndc_x, L::set1(j.inv_p00)), sample_dist), p.x),
-                                L::sub(L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), sample_dist), p.y),
-                                L::sub(L::neg(sample_dist), p.z)};
-                const F t2 = dot3(d, d);
-                const F t = L::sqrt(t2);
-                const F t_before = L::select(L::lt(t_prev, t), t_prev, t);
-                t_prev = L::select(m, t, t_prev);
-                m = L::mand(m, L::mand(L::lt(t2, L::set1(j.radius2)),
-                                       L::gt(dot3(d, n), L::set1(j.bias_eye))));
-                if (!L::any(m)) continue;
-                F cos_h = L::div(dot3(d, v), t);
-                cos_h = L::select(L::gt(cos_h, one), one,
-                                  L::select(L::lt(cos_h, L::set1(-1.0f)), L::set1(-1.0f), cos_h));
-                m = L::mand(m, L::gt(cos_h, cos_cur));
-                if (!L::any(m)) continue; // no lane rises: acos and the arc are not needed
-                const F sin_abs = L::sqrt(L::sub(one, L::mul(cos_h, cos_h)));
-                const F h_abs = det::acos<L>(cos_h);
-                const F h = positive ? h_abs : L::neg(h_abs);
-                const F a =
-                    arc_measure(h, cos_h, positive ? sin_abs : L::neg(sin_abs), cos_g, sin_g);
-                const F t_hit = L::mul(half, L::add(t_before, t));
-                const F contribution = L::mul(occlusion_falloff(j, t_hit), L::sub(a_cur, a));
-                slice_occluded = L::add(slice_occluded, L::select(m, contribution, zero));
-                cos_cur = L::select(m, cos_h, cos_cur);
-                a_cur = L::select(m, a, a_cur);
-            }
+        // The two sides are independent until their sum: marched together, step by step, so
+        // that one side's gathers overlap the other's arithmetic.
+        Side sides[2] = {start_side(true, gamma, cos_g, sin_g),
+                         start_side(false, gamma, cos_g, sin_g)};
+        const Slice slice{cos_phi, sin_phi, cos_g, sin_g, slice_valid};
+        for (int k = 0; k < j.steps; ++k) {
+            const F fraction = L::mul(L::add(L::set1(float(k)), xi_step), L::set1(j.inv_steps));
+            const F offset =
+                L::mul(j.quadratic_spacing ? L::mul(fraction, fraction) : fraction, radius_px);
+            march_step(j, px, slice, offset, sides[0]);
+            march_step(j, px, slice, L::neg(offset), sides[1]);
         }
+        const F slice_occluded = L::add(sides[0].occluded, sides[1].occluded);
+        const F slice_total = L::add(sides[0].a_lim, sides[1].a_lim);
         occluded =
             L::add(occluded, L::select(slice_valid, L::mul(projected, slice_occluded), zero));
         total = L::add(total, L::select(slice_valid, L::mul(projected, slice_total), zero));

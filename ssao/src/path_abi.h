@@ -60,6 +60,7 @@ struct HorizonJob {
     float inv_p32, p22_over_p32;
     float* out; // raw AO, same stride
     int slices, steps;
+    float inv_steps;        // 1 / steps
     bool quadratic_spacing; // steps at ((k + jitter) / K)^2 of the radius, else linear
     uint32_t seed;
     float inv_p00, inv_p11;

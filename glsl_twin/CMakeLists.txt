@@ -43,7 +43,7 @@ target_link_libraries(ssao_glsl_twin PUBLIC ssao::ssao ssao::raster ssao::scenes
 
 # ssao_gl: render a .view/.scene file with the shaders, or measure the twin against our pipeline.
 add_executable(ssao_gl tool/main.cpp tool/gl_options.cpp tool/render_gl.cpp tool/compare_cmd.cpp)
-target_link_libraries(ssao_gl PRIVATE ssao_glsl_twin ssao_io ssao::scenes ssao_build_flags)
+target_link_libraries(ssao_gl PRIVATE ssao_glsl_twin ssao_io ssao_options ssao::scenes ssao_build_flags)
 
 if(SSAO_BUILD_TESTS)
   find_package(Catch2 REQUIRED)

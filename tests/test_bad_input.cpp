@@ -315,10 +315,10 @@ TEST_CASE("tool: bad command-line values name the option", "[bad_input][tool]") 
         {{"--repeat", "0"}, "--repeat"},
         {{"--blur", "gauss"}, "gauss"},
         {{"--blur-size", "65"}, "--blur-size"},
-        {{"--kernel", "neon"}, "neon"},
+        {{"--simd", "neon"}, "--simd: unknown SIMD path 'neon'"},
         {{"--frobnicate"}, "--frobnicate"},
-        {{"--width"}, "--width needs a value"},
-        {{"second.view"}, "more than one FILE"},
+        {{"--width"}, "--width: 1 required W missing"},
+        {{"second.view"}, "not expected: second.view"},
     };
     for (const Bad& b : cases) {
         std::vector<std::string> args = {"render", "ok.view"};

@@ -19,9 +19,9 @@
 #include <unistd.h>
 
 #include "bench_workload.h"
-#include "cli_args.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/core/parallel.h"
+#include "ssao/options/cli.h"
 #include "ssao/raster/rasterizer.h"
 
 #ifndef SSAO_VERSION
@@ -61,7 +61,7 @@ constexpr Repeats kFull{2, 21}, kQuick{1, 3};
 
 struct BenchOptions {
     int threads = 0; // multi-thread count; 0 = all cores
-    SimdPath kernel = SimdPath::automatic;
+    SimdPath simd = SimdPath::automatic;
     bool quick = false, json = false, extended = false, print_hashes = false;
     std::string meshes; // --meshes DIR
 };
@@ -226,15 +226,14 @@ Run run_item(const Workload& w, const Item& item, int threads, SimdPath kernel, 
     r.blur_s = stat_of(r.blur);
     r.frame_s = stat_of(r.frame);
     r.fps = r.frame_s.median > 0 ? 1000.0 / r.frame_s.median : 0;
-    r.mpx_samples_per_s = r.ssao_s.median > 0
-                              ? double(w.width) * double(w.height) * double(item.params.sampling.samples) /
-                                    (r.ssao_s.median * 1000.0)
-                              : 0;
+    r.mpx_samples_per_s = r.ssao_s.median > 0 ? double(w.width) * double(w.height) *
+                                                    double(item.params.sampling.samples) /
+                                                    (r.ssao_s.median * 1000.0)
+                                              : 0;
     return r;
 }
 
-Result run_workload(Workload w, int threads_mt, SimdPath kernel, Repeats rep,
-                    Progress& progress) {
+Result run_workload(Workload w, int threads_mt, SimdPath kernel, Repeats rep, Progress& progress) {
     Result res;
     res.w = std::move(w);
     res.problems = workload::check_scene_files(res.w);
@@ -402,7 +401,8 @@ std::string jhashes(const FrameHashes& h) {
 
 std::string jparams(const SsaoParams& p) {
     return "{\"samples\": " + std::to_string(p.sampling.samples) +
-           ", \"radius\": " + jnum(double(p.occlusion.radius), 6) + ", \"bias\": " + jnum(double(p.occlusion.bias), 6) +
+           ", \"radius\": " + jnum(double(p.occlusion.radius), 6) +
+           ", \"bias\": " + jnum(double(p.occlusion.bias), 6) +
            ", \"falloff_power\": " + std::to_string(p.occlusion.falloff_power) +
            ", \"noise_size\": " + std::to_string(p.sampling.noise_size) +
            ", \"seed\": " + std::to_string(p.sampling.seed) +
@@ -521,66 +521,50 @@ int print_hashes(const std::vector<Workload>& workloads, int threads, SimdPath k
     return 0;
 }
 
-BenchOptions parse(int argc, char** argv) {
-    BenchOptions o;
-    Args a(argc, argv, 1);
-    while (!a.done()) {
-        const std::string arg = a.next();
-        if (arg == "--help" || arg == "-h") {
-            bench_usage();
-            std::exit(0);
-        } else if (arg == "--threads")
-            o.threads = parse_int(arg, a.value(arg), 1, 1024);
-        else if (arg == "--kernel")
-            o.kernel = parse_simd_path(a.value(arg));
-        else if (arg == "--quick")
-            o.quick = true;
-        else if (arg == "--json")
-            o.json = true;
-        else if (arg == "--extended")
-            o.extended = true;
-        else if (arg == "--meshes")
-            o.meshes = a.value(arg);
-        else if (arg == "--print-hashes")
-            o.print_hashes = true;
-        else
-            throw Error("bench: unknown argument '" + arg + "' (try ssao bench --help)");
-    }
-    return o;
+// The command line; false when --help was given.
+bool parse(int argc, char** argv, BenchOptions& o) {
+    CLI::App app("Renders the fixed workload " + std::string(workload::kStandardVersion) +
+                     " (2 procedural scenes built into the tool x 2 pinned presets at "
+                     "1920x1080) at 1 thread and at all threads, checks every frame against the "
+                     "expected hashes, and prints a single-thread and a multi-thread score "
+                     "(docs/bench-score.md). Exit status: 0 valid, 4 INVALID (a hash mismatch), "
+                     "1 error.",
+                 "ssao bench");
+    options::configure(app);
+    options::add_threads_option(app, o.threads, "threads of the multi-thread run",
+                                "all " + std::to_string(hardware_threads()) + " logical cores");
+    options::add_simd_option(app, o.simd);
+    app.add_flag("--quick", o.quick,
+                 std::to_string(kQuick.timed) + " timed frames per item instead of " +
+                     std::to_string(kFull.timed) + " (under 30 s; noisier)");
+    app.add_flag("--json", o.json, "print the full record as one JSON object on stdout");
+    app.add_flag("--extended", o.extended,
+                 "also run the extended workload " + std::string(workload::kExtendedVersion) +
+                     " on the shared meshes");
+    app.add_option(
+           "--meshes", o.meshes,
+           "the shared meshes folder (default: $SSAO_SHARED_DIR/meshes, else " SSAO_SHARED_DIR
+           "/meshes)")
+        ->type_name("DIR");
+    app.add_flag("--print-hashes", o.print_hashes,
+                 "render each item once and print the expected-hash table to paste into "
+                 "tool/bench_workload.h (only when the workload changes)");
+    return options::parse(app, argc, argv);
 }
 
 } // namespace
 
-void bench_usage() {
-    std::printf(
-        "usage: ssao bench [options]\n\n"
-        "Renders the fixed workload %s (2 bundled procedural scenes x 2 pinned presets at\n"
-        "1920x1080) at 1 thread and at all threads, checks every frame against the expected\n"
-        "hashes, and prints a single-thread and a multi-thread score (docs/bench-score.md).\n"
-        "Exit status: 0 valid, 4 INVALID (a hash mismatch), 1 error.\n\n"
-        "  --threads N        threads of the multi-thread run (default: all %d logical cores)\n"
-        "  --kernel scalar|sse4.1|avx2|avx512|auto   SIMD path (default auto: the widest here)\n"
-        "  --quick            %d timed frames per item instead of %d (under 30 s; noisier)\n"
-        "  --json             print the full record as one JSON object on stdout\n"
-        "  --extended         also run the extended workload %s on ../shared/meshes\n"
-        "  --meshes DIR       the shared meshes folder (default $SSAO_SHARED_DIR/meshes, else\n"
-        "                     %s/meshes)\n"
-        "  --print-hashes     render each item once and print the expected-hash table to paste\n"
-        "                     into tool/bench_workload.h (only when the workload changes)\n",
-        workload::kStandardVersion, hardware_threads(), kQuick.timed, kFull.timed,
-        workload::kExtendedVersion, SSAO_SHARED_DIR);
-}
-
 int bench_command(int argc, char** argv) {
-    const BenchOptions o = parse(argc, argv);
+    BenchOptions o;
+    if (!parse(argc, argv, o)) return 0;
     const int threads_mt = o.threads ? o.threads : hardware_threads();
-    const SimdPath path = resolve_simd_path(o.kernel); // throws if unsupported here
+    const SimdPath path = resolve_simd_path(o.simd); // throws if unsupported here
     const Repeats rep = o.quick ? kQuick : kFull;
 
     std::vector<Workload> workloads;
     workloads.push_back(workload::standard_workload());
     if (o.extended) workloads.push_back(workload::extended_workload(meshes_dir(o)));
-    if (o.print_hashes) return print_hashes(workloads, threads_mt, o.kernel);
+    if (o.print_hashes) return print_hashes(workloads, threads_mt, o.simd);
 
     const std::string date = utc_now();
     const std::vector<double> load_start = load_average();
@@ -590,7 +574,7 @@ int bench_command(int argc, char** argv) {
     Progress progress(frames);
     std::vector<Result> results;
     for (Workload& w : workloads)
-        results.push_back(run_workload(std::move(w), threads_mt, o.kernel, rep, progress));
+        results.push_back(run_workload(std::move(w), threads_mt, o.simd, rep, progress));
     progress.finish();
     const double wall_s = now_s() - t0, cpu_s = cpu_seconds() - cpu0;
     const std::vector<double> load_end = load_average();
@@ -629,7 +613,7 @@ int bench_command(int argc, char** argv) {
              ", \"logical_cores\": " + std::to_string(hardware_threads()) +
              ", \"affinity_cpus\": " + std::to_string(affinity_cpus()) +
              ", \"os\": " + jstr(os_name()) +
-             ",\n  \"kernel_requested\": " + jstr(to_string(o.kernel)) +
+             ",\n  \"kernel_requested\": " + jstr(to_string(o.simd)) +
              ", \"kernel\": " + jstr(to_string(path)) + ", \"kernels_supported\": " + kernels +
              ", \"raster_kernel\": " + jstr(raster) +
              ",\n  \"compiler\": {\"id\": " + jstr(SSAO_BENCH_COMPILER_ID) +

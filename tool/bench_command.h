@@ -3,5 +3,4 @@
 
 namespace ssao::cli {
 int bench_command(int argc, char** argv); // argv[0] is "bench"
-void bench_usage();
 } // namespace ssao::cli

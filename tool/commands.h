@@ -2,5 +2,4 @@
 
 namespace ssao::cli {
 int render_command(int argc, char** argv); // argv[0] is "render"
-void render_usage();
 } // namespace ssao::cli

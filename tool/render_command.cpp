@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "check_command.h"
-#include "cli_args.h"
 #include "commands.h"
 #include "image_io.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/core/parallel.h"
+#include "ssao/options/ao_options.h"
+#include "ssao/options/cli.h"
 #include "ssao/scenes/scene.h"
 
 namespace ssao::cli {
@@ -26,9 +27,8 @@ struct RenderOptions {
     std::string out;
     int repeat = 1;
     bool json = false;
-    bool radius_set = false;
-    SsaoParams params;
-    SimdPath kernel = SimdPath::automatic;
+    options::AoOptions ao;
+    SimdPath simd = SimdPath::automatic;
     std::string check;              // --check GOLDEN_PREFIX
     std::optional<float> tolerance; // --tolerance T; empty: bit-exact
 };
@@ -76,102 +76,51 @@ std::string json_escape(const std::string& s) {
     return r;
 }
 
-RenderOptions parse(int argc, char** argv) {
-    RenderOptions o;
-    Args a(argc, argv, 1);
-    while (!a.done()) {
-        const std::string arg = a.next();
-        if (arg == "--help" || arg == "-h") {
-            render_usage();
-            std::exit(0);
-        } else if (arg == "--width")
-            o.width = parse_int(arg, a.value(arg), 1, 65536);
-        else if (arg == "--height")
-            o.height = parse_int(arg, a.value(arg), 1, 65536);
-        else if (arg == "--threads")
-            o.threads = parse_int(arg, a.value(arg), 1, 1024);
-        else if (arg == "--out")
-            o.out = a.value(arg);
-        else if (arg == "--repeat")
-            o.repeat = parse_int(arg, a.value(arg), 1, 100000);
-        else if (arg == "--json")
-            o.json = true;
-        else if (arg == "--samples")
-            o.params.sampling.samples = parse_int(arg, a.value(arg), 1, 4096);
-        else if (arg == "--radius") {
-            o.params.occlusion.radius = parse_float(arg, a.value(arg), 1e-30f, 1e30f);
-            o.radius_set = true;
-        } else if (arg == "--bias")
-            o.params.occlusion.bias = parse_float(arg, a.value(arg), 0.0f, 0.999f);
-        else if (arg == "--falloff")
-            o.params.occlusion.falloff_power = parse_int(arg, a.value(arg), 0, 8);
-        else if (arg == "--noise")
-            o.params.sampling.noise_size = parse_int(arg, a.value(arg), 1, 64);
-        else if (arg == "--seed")
-            o.params.sampling.seed = uint64_t(parse_int(arg, a.value(arg), 0, 2147483647));
-        else if (arg == "--no-hemisphere")
-            o.params.sampling.hemisphere = false;
-        else if (arg == "--blur")
-            o.params.blur.mode = parse_blur_mode(a.value(arg));
-        else if (arg == "--blur-size")
-            o.params.blur.size = parse_int(arg, a.value(arg), 0, 64);
-        else if (arg == "--kernel")
-            o.kernel = parse_simd_path(a.value(arg));
-        else if (arg == "--check")
-            o.check = a.value(arg);
-        else if (arg == "--tolerance")
-            o.tolerance = parse_float(arg, a.value(arg), 0.0f, 1e30f);
-        else if (!arg.empty() && arg[0] == '-')
-            throw Error("render: unknown option " + arg);
-        else if (o.file.empty())
-            o.file = arg;
-        else
-            throw Error("render: more than one FILE given ('" + o.file + "', '" + arg + "')");
-    }
+// The command line; false when --help was given.
+bool parse(int argc, char** argv, RenderOptions& o) {
+    CLI::App app("Renders FILE, a .view file (../shared/meshes/VIEW_FORMAT.md) or a .scene file "
+                 "(docs/scene-format.md), to PREFIX.depth.exr, PREFIX.normal.exr, "
+                 "PREFIX.ao_raw.exr, PREFIX.ao.exr, PREFIX.ao.png and PREFIX.shaded.png (each "
+                 "replaced atomically).",
+                 "ssao render");
+    options::configure(app);
+    app.add_option("FILE", o.file, "the .view or .scene file")->type_name("");
+    options::add_size_options(app, o.width, o.height);
+    options::add_threads_option(app, o.threads, "worker threads, 1 = serial", "all cores");
+    options::add_simd_option(app, o.simd);
+    app.add_option("--out", o.out, "output prefix (default: FILE's stem, in the current folder)")
+        ->type_name("PREFIX");
+    options::add_number(app, "--repeat", o.repeat, options::Bounds<int>{1, 100000}, "K",
+                        "render K times, print the median time of each pass",
+                        options::number_text(o.repeat));
+    app.add_flag("--json", o.json, "print one JSON object (keys in README, 'ssao render --json')");
+    app.add_option("--check", o.check,
+                   "compare each buffer with GOLDEN_PREFIX.<buffer>.exr where it exists (depth, "
+                   "normal, ao_raw, ao), every float bit; write PREFIX.<buffer>.diff.exr per "
+                   "mismatch; exit 4 on a mismatch or when none of those files exists")
+        ->type_name("GOLDEN_PREFIX");
+    float tolerance = 0.0f;
+    CLI::Option* tolerance_opt =
+        options::add_number(app, "--tolerance", tolerance, options::Bounds<float>{0.0f, 1e30f}, "T",
+                            "with --check: accept |actual - golden| <= T per value", "every bit");
+    options::add_ao_options(app, o.ao);
+    if (!options::parse(app, argc, argv)) return false;
+    if (tolerance_opt->count()) o.tolerance = tolerance;
     if (o.file.empty()) throw Error("render: no FILE given (try ssao render --help)");
     if (o.tolerance && o.check.empty()) throw Error("render: --tolerance needs --check");
-    return o;
+    return true;
 }
 
 } // namespace
 
-void render_usage() {
-    std::printf(
-        "usage: ssao render FILE [options]\n\n"
-        "FILE is a .view file (../shared/meshes/VIEW_FORMAT.md) or a .scene file\n"
-        "(docs/scene-format.md). Writes PREFIX.depth.exr, PREFIX.normal.exr, PREFIX.ao_raw.exr,\n"
-        "PREFIX.ao.exr, PREFIX.ao.png and PREFIX.shaded.png (each replaced atomically).\n\n"
-        "  --width W, --height H   override the file's image size\n"
-        "  --threads N             worker threads (default: all cores; 1 = serial)\n"
-        "  --out PREFIX            output prefix (default: FILE's stem, in the current folder)\n"
-        "  --repeat K              render K times, print the median time of each pass\n"
-        "  --json                  print one JSON object (keys in README, 'ssao render --json')\n"
-        "  --samples N             SSAO samples per pixel, 1..4096 (default 8)\n"
-        "  --radius R              eye-space radius (default: 3%% of the scene's bounding-box "
-        "diagonal)\n"
-        "  --bias B                depth bias as a fraction of R (default 0.02)\n"
-        "  --falloff P             occluder weight (1 - d/R)^P, 0 = binary (default 1)\n"
-        "  --noise N               random-vector tile size (default 4)\n"
-        "  --seed S                kernel and noise seed (default 1)\n"
-        "  --no-hemisphere         sphere kernel reflected by the random vector (no normals)\n"
-        "  --blur none|box|depth   blur after SSAO (default box)\n"
-        "  --blur-size N           blur box side (default: the noise size)\n"
-        "  --kernel scalar|sse4.1|avx2|avx512|auto   SIMD path (default auto: the widest here)\n"
-        "  --check GOLDEN_PREFIX   compare each buffer with GOLDEN_PREFIX.<buffer>.exr where it\n"
-        "                          exists (depth, normal, ao_raw, ao), every float bit; write\n"
-        "                          PREFIX.<buffer>.diff.exr per mismatch; exit 4 on a mismatch\n"
-        "                          or when none of those files exists\n"
-        "  --tolerance T           with --check: accept |actual - golden| <= T per value\n");
-}
-
 int render_command(int argc, char** argv) {
-    RenderOptions o = parse(argc, argv);
+    RenderOptions o;
+    if (!parse(argc, argv, o)) return 0;
     Scene scene = load_scene(o.file);
     if (o.width) scene.camera.width = o.width;
     if (o.height) scene.camera.height = o.height;
     validate_camera(scene.camera);
-    if (!o.radius_set) o.params.occlusion.radius = default_radius(scene.mesh);
-    validate(o.params);
+    const SsaoParams params = o.ao.for_scene(scene.mesh);
     const int threads = o.threads ? o.threads : hardware_threads();
     const std::string prefix = o.out.empty() ? scene.name : o.out;
     if (!o.check.empty()) golden::refuse_golden_overwrite(o.check, prefix);
@@ -180,7 +129,7 @@ int render_command(int argc, char** argv) {
     Frame frame;
     SsaoWorkspace workspace;
     for (int r = 0; r < o.repeat; ++r) {
-        render_frame(scene.mesh, scene.camera, o.params, o.kernel, threads, frame, workspace);
+        render_frame(scene.mesh, scene.camera, params, o.simd, threads, frame, workspace);
         raster_ms.push_back(frame.raster_ms);
         ssao_ms.push_back(frame.ssao_ms);
         blur_ms.push_back(frame.blur_ms);
@@ -213,12 +162,12 @@ int render_command(int argc, char** argv) {
                     " \"hashes\": {\"depth\": \"%s\", \"normal\": \"%s\", \"prim_id\": \"%s\", "
                     "\"ao_raw\": \"%s\", \"ao\": \"%s\"},\n \"outputs\": [",
                     json_escape(o.file).c_str(), g.width(), g.height(), scene.mesh.triangle_count(),
-                    threads, to_string(frame.path), o.params.sampling.samples, o.params.occlusion.radius,
-                    o.params.occlusion.bias, o.params.occlusion.falloff_power, to_string(o.params.blur.mode), o.repeat,
-                    median(raster_ms), median(ssao_ms), median(blur_ms), median(total_ms),
-                    hash_hex(h.depth).c_str(), hash_hex(h.normal).c_str(),
-                    hash_hex(h.prim_id).c_str(), hash_hex(h.ao_raw).c_str(),
-                    hash_hex(h.ao).c_str());
+                    threads, to_string(frame.path), params.sampling.samples,
+                    params.occlusion.radius, params.occlusion.bias, params.occlusion.falloff_power,
+                    to_string(params.blur.mode), o.repeat, median(raster_ms), median(ssao_ms),
+                    median(blur_ms), median(total_ms), hash_hex(h.depth).c_str(),
+                    hash_hex(h.normal).c_str(), hash_hex(h.prim_id).c_str(),
+                    hash_hex(h.ao_raw).c_str(), hash_hex(h.ao).c_str());
         for (size_t i = 0; i < outputs.size(); ++i)
             std::printf("%s\"%s\"", i ? ", " : "", json_escape(outputs[i]).c_str());
         std::printf("]}\n");
@@ -226,8 +175,8 @@ int render_command(int argc, char** argv) {
         std::printf("%s: %dx%d, %zu triangles, %d thread%s, kernel %s, %d samples, radius %g, "
                     "blur %s\n",
                     o.file.c_str(), g.width(), g.height(), scene.mesh.triangle_count(), threads,
-                    threads == 1 ? "" : "s", to_string(frame.path), o.params.sampling.samples,
-                    o.params.occlusion.radius, to_string(o.params.blur.mode));
+                    threads == 1 ? "" : "s", to_string(frame.path), params.sampling.samples,
+                    params.occlusion.radius, to_string(params.blur.mode));
         std::printf("median of %d: raster %.2f ms, ssao %.2f ms, blur %.2f ms, total %.2f ms\n",
                     o.repeat, median(raster_ms), median(ssao_ms), median(blur_ms),
                     median(total_ms));

@@ -4,6 +4,4 @@
 namespace ssao::glsl::cli {
 int render_command(int argc, char** argv);
 int compare_command(int argc, char** argv);
-void render_usage();
-void compare_usage();
 } // namespace ssao::glsl::cli

@@ -1,7 +1,6 @@
 // `ssao_gl compare`: each scene through both pipelines, and how far apart the results are; with
 // --update-doc, the tables of docs/glsl-twin.md.
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,8 +9,9 @@
 
 #include "commands.h"
 #include "gl_options.h"
-#include "ssao/glsl_twin/measure.h"
 #include "ssao/core/parallel.h"
+#include "ssao/glsl_twin/measure.h"
+#include "ssao/options/cli.h"
 
 namespace ssao::glsl::cli {
 
@@ -29,30 +29,26 @@ struct CompareOptions {
     FrameOptions frame;
 };
 
-CompareOptions parse(int argc, char** argv) {
-    CompareOptions o;
+// The command line; false when --help was given.
+bool parse(int argc, char** argv, CompareOptions& o) {
     o.command = "ssao_gl";
     for (int i = 0; i < argc; ++i) o.command += std::string(" ") + argv[i];
-    ssao::cli::Args a(argc, argv, 1);
-    while (!a.done()) {
-        const std::string arg = a.next();
-        if (arg == "--help" || arg == "-h") {
-            compare_usage();
-            std::exit(0);
-        } else if (parse_frame_option(a, arg, o.frame)) {
-        } else if (arg == "--threads")
-            o.threads = ssao::cli::parse_int(arg, a.value(arg), 1, 1024);
-        else if (arg == "--markdown")
-            o.markdown = true;
-        else if (arg == "--update-doc")
-            o.update_doc = a.value(arg);
-        else if (!arg.empty() && arg[0] == '-')
-            throw Error("compare: unknown option " + arg);
-        else
-            o.files.push_back(arg);
-    }
+    CLI::App app("Renders each FILE with ssao::render_frame and with the GLSL shaders on llvmpipe "
+                 "and prints coverage, depth, normal and AO differences.",
+                 "ssao_gl compare");
+    options::configure(app);
+    app.add_option("FILE", o.files, "the .view or .scene files")->type_name("");
+    options::add_threads_option(app, o.threads,
+                                "CPU pipeline threads (results do not depend on it)", "all cores");
+    app.add_flag("--markdown", o.markdown, "print the tables of docs/glsl-twin.md");
+    app.add_option("--update-doc", o.update_doc,
+                   std::string("write those tables into DOC between its '") + kBegin + "' and '" +
+                       kEnd + "' lines")
+        ->type_name("DOC");
+    add_frame_options(app, o.frame);
+    if (!options::parse(app, argc, argv)) return false;
     if (o.files.empty()) throw Error("compare: no FILE given (try ssao_gl compare --help)");
-    return o;
+    return true;
 }
 
 struct Row {
@@ -158,22 +154,9 @@ void update_doc(const std::string& path, const std::string& table) {
 
 } // namespace
 
-void compare_usage() {
-    std::printf(
-        "usage: ssao_gl compare FILE... [options]\n\n"
-        "Renders each FILE with ssao::render_frame and with the GLSL shaders on llvmpipe and\n"
-        "prints coverage, depth, normal and AO differences.\n\n");
-    print_frame_options();
-    std::printf("  --threads N             CPU pipeline threads (default: all cores; results do "
-                "not depend on it)\n"
-                "  --markdown              print the tables of docs/glsl-twin.md\n"
-                "  --update-doc DOC        write those tables into DOC between its\n"
-                "                          '%s' and '%s' lines\n",
-                kBegin, kEnd);
-}
-
 int compare_command(int argc, char** argv) {
-    const CompareOptions o = parse(argc, argv);
+    CompareOptions o;
+    if (!parse(argc, argv, o)) return 0;
     GlContext context; // llvmpipe or an error
     std::fprintf(stderr, "GL_RENDERER: %s (GL %s)\n", context.renderer().c_str(),
                  context.version().c_str());

@@ -1,7 +1,6 @@
 // `ssao_gl render`: one scene through the GLSL shaders, with the options of `ssao render`.
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -9,6 +8,7 @@
 #include "gl_options.h"
 #include "image_io.h"
 #include "ssao/glsl_twin/gl_renderer.h"
+#include "ssao/options/cli.h"
 
 namespace ssao::glsl::cli {
 
@@ -27,51 +27,34 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-RenderOptions parse(int argc, char** argv) {
-    RenderOptions o;
-    ssao::cli::Args a(argc, argv, 1);
-    while (!a.done()) {
-        const std::string arg = a.next();
-        if (arg == "--help" || arg == "-h") {
-            render_usage();
-            std::exit(0);
-        } else if (parse_frame_option(a, arg, o.frame)) {
-        } else if (arg == "--out")
-            o.out = a.value(arg);
-        else if (arg == "--repeat")
-            o.repeat = ssao::cli::parse_int(arg, a.value(arg), 1, 100000);
-        else if (arg == "--any-renderer")
-            o.any_renderer = true;
-        else if (!arg.empty() && arg[0] == '-')
-            throw Error("render: unknown option " + arg);
-        else if (o.file.empty())
-            o.file = arg;
-        else
-            throw Error("render: more than one FILE given ('" + o.file + "', '" + arg + "')");
-    }
+// The command line; false when --help was given.
+bool parse(int argc, char** argv, RenderOptions& o) {
+    CLI::App app("Renders FILE (.view or .scene) with the shaders of ssao/glsl on llvmpipe and "
+                 "writes PREFIX.gl.depth.exr, PREFIX.gl.normal.exr, PREFIX.gl.ao_raw.exr, "
+                 "PREFIX.gl.ao.exr and PREFIX.gl.ao.png: the same frame as 'ssao render FILE' "
+                 "with the same options.",
+                 "ssao_gl render");
+    options::configure(app);
+    app.add_option("FILE", o.file, "the .view or .scene file")->type_name("");
+    app.add_option("--out", o.out, "output prefix (default: FILE's stem, in the current folder)")
+        ->type_name("PREFIX");
+    options::add_number(app, "--repeat", o.repeat, options::Bounds<int>{1, 100000}, "K",
+                        "render K times, print the median time of each pass",
+                        options::number_text(o.repeat));
+    app.add_flag("--any-renderer", o.any_renderer,
+                 "run on whatever GL the system gives (a real GPU: set LIBGL_ALWAYS_SOFTWARE=0); "
+                 "without it, anything but llvmpipe is refused");
+    add_frame_options(app, o.frame);
+    if (!options::parse(app, argc, argv)) return false;
     if (o.file.empty()) throw Error("render: no FILE given (try ssao_gl render --help)");
-    return o;
+    return true;
 }
 
 } // namespace
 
-void render_usage() {
-    std::printf(
-        "usage: ssao_gl render FILE [options]\n\n"
-        "Renders FILE (.view or .scene) with the shaders of ssao/glsl on llvmpipe and writes\n"
-        "PREFIX.gl.depth.exr, PREFIX.gl.normal.exr, PREFIX.gl.ao_raw.exr, PREFIX.gl.ao.exr and\n"
-        "PREFIX.gl.ao.png: the same frame as 'ssao render FILE' with the same options.\n\n");
-    print_frame_options();
-    std::printf(
-        "  --out PREFIX            output prefix (default: FILE's stem, in the current folder)\n"
-        "  --repeat K              render K times, print the median time of each pass\n"
-        "  --any-renderer          run on whatever GL the system gives (a real GPU: set\n"
-        "                          LIBGL_ALWAYS_SOFTWARE=0); without it, anything but\n"
-        "                          llvmpipe is refused\n");
-}
-
 int render_command(int argc, char** argv) {
-    const RenderOptions o = parse(argc, argv);
+    RenderOptions o;
+    if (!parse(argc, argv, o)) return 0;
     const Scene scene = load_scene(o.file);
     const Camera camera = frame_camera(scene, o.frame);
     const SsaoParams params = frame_params(scene, o.frame);

@@ -34,7 +34,7 @@ ssao_add_golden_test(NAME consumer.ball VIEW scenes/ball.scene GOLDEN golden/bal
                      ARGS ${ball_args})
 # The same with a tolerance (ImageBufAlgo::compare), and on another SIMD path and thread count.
 ssao_add_golden_test(NAME consumer.ball_tolerance VIEW scenes/ball.scene GOLDEN golden/ball
-                     TOLERANCE 1e-6 ARGS ${ball_args} --kernel scalar --threads 3)
+                     TOLERANCE 1e-6 ARGS ${ball_args} --simd scalar --threads 3)
 
 add_test(NAME consumer.api
          COMMAND consumer_render ${CMAKE_CURRENT_SOURCE_DIR}/scenes/ball.scene

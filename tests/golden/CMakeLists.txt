@@ -3,7 +3,7 @@
 # Added from tool/CMakeLists.txt (which enables testing for it).
 
 add_executable(ssao_golden ssao_golden.cpp)
-target_link_libraries(ssao_golden PRIVATE ssao_io ssao::ssao ssao::scenes ssao_build_flags)
+target_link_libraries(ssao_golden PRIVATE ssao_io ssao_options ssao::ssao ssao::scenes ssao_build_flags)
 get_filename_component(SSAO_GOLDEN_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(ssao_golden PRIVATE
   SSAO_SHARED_DIR="${SSAO_GOLDEN_SHARED_DIR}"

@@ -9,7 +9,7 @@ set(render ${SSAO} render ${VIEW} --width 96 --height 64 --samples 8 --radius 0.
 
 # The golden, then the same render checked against it: every buffer bit-identical.
 run(EXPECT 0 COMMAND ${render} --out ${WORK}/gen)
-run(EXPECT 0 COMMAND ${render} --out ${WORK}/same --check ${WORK}/gen --threads 3 --kernel scalar)
+run(EXPECT 0 COMMAND ${render} --out ${WORK}/same --check ${WORK}/gen --threads 3 --simd scalar)
 expect_text("check depth: matches" "check normal: matches" "check ao_raw: matches"
             "check ao: matches" "check: passed, 4 of 4")
 

@@ -6,7 +6,7 @@ file(MAKE_DIRECTORY ${WORK})
 
 # 1. One flipped bit in one raw AO value of the fast cell: found against the reference cell,
 # named at its pixel (top row first), with the actual and difference images written.
-run(EXPECT 1 COMMAND ${GOLDEN} --cases builtin_stairs --threads 2 --kernel auto
+run(EXPECT 1 COMMAND ${GOLDEN} --cases builtin_stairs --threads 2 --simd auto
                      --inject-fault 7,5 --output-dir ${WORK}/fault)
 expect_text("MISMATCH builtin_stairs ao_raw" "1 of 62271 values differ"
             "first differing pixel (7, 5)" "largest difference" "at (7, 5)" "FAILED")

@@ -22,11 +22,11 @@
 #include <OpenImageIO/imageio.h>
 
 #include "check_command.h"
-#include "cli_args.h"
 #include "golden_check.h"
 #include "image_io.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/core/parallel.h"
+#include "ssao/options/cli.h"
 #include "ssao/scenes/scene.h"
 
 namespace fs = std::filesystem;
@@ -116,9 +116,10 @@ std::string params_text(const SsaoParams& p) {
     std::snprintf(buf, sizeof buf,
                   "samples=%d radius=%.9g bias=%.9g falloff_power=%d noise_size=%d seed=%llu "
                   "hemisphere=%s blur_size=%d blur_depth_tolerance=%.9g",
-                  p.sampling.samples, double(p.occlusion.radius), double(p.occlusion.bias), p.occlusion.falloff_power, p.sampling.noise_size,
-                  (unsigned long long)p.sampling.seed, p.sampling.hemisphere ? "true" : "false", p.blur.size,
-                  double(p.blur.depth_tolerance));
+                  p.sampling.samples, double(p.occlusion.radius), double(p.occlusion.bias),
+                  p.occlusion.falloff_power, p.sampling.noise_size,
+                  (unsigned long long)p.sampling.seed, p.sampling.hemisphere ? "true" : "false",
+                  p.blur.size, double(p.blur.depth_tolerance));
     return buf;
 }
 
@@ -399,7 +400,7 @@ struct Options {
     std::set<std::string> only; // --cases
     bool reduced = false;       // --set reduced
     std::optional<int> threads;
-    SimdPath kernel = SimdPath::automatic;
+    SimdPath simd = SimdPath::automatic;
     int repeat = 0;
     fs::path golden_dir = fs::path(SSAO_SOURCE_DIR) / "tests" / "golden";
     fs::path output_dir = SSAO_GOLDEN_OUTPUT_DIR;
@@ -509,84 +510,103 @@ void report_mismatch(const Options& o, const Case& c, const Cell& cell, const Re
 
 // ---------------------------------------------------------------------------------------------
 
-void usage() {
-    std::printf(
-        "usage: ssao_golden [mode] [options]\n\n"
-        "modes:\n"
-        "  (none)            render every case once and compare with tests/golden/expected.txt\n"
-        "  --matrix          every case in every cell: threads 1, 2, 3, 8 x kernels scalar,\n"
-        "                    sse, avx2, avx512 (those this CPU runs), each SSAO path with the\n"
-        "                    rasterizer's tile kernel of its ISA (SSAO_RASTER_ISA)\n"
-        "  --repeat N        render each case N times in one process; all renders must give\n"
-        "                    the same bytes, and the golden hashes\n"
-        "  --update          rewrite tests/golden/expected.txt and tests/golden/png/ (use\n"
-        "                    scripts/update-golden.sh)\n"
-        "  --dump DIR        write each case's float buffers to DIR/CASE.BUFFER.exr\n\n"
-        "options:\n"
-        "  --cases A,B       only these cases        --set reduced   the reduced case set\n"
-        "  --threads N       (check, repeat)         --kernel K      (check, repeat)\n"
-        "  --golden-dir DIR  expectations (default: the source tree's tests/golden)\n"
-        "  --output-dir DIR  where mismatches write images (default: %s)\n"
-        "  --expected-dir DIR  exact expected buffers from --dump, for difference images\n"
-        "  --inject-fault X,Y  flip the last bit of ao_raw at image pixel (X, Y) in every cell\n"
-        "                    but the reference (self-test of the failure reports)\n\n"
-        "helpers for the tests of 'ssao render --check' (X, Y: image pixel, top row first):\n"
-        "  --perturb IN.exr OUT.exr X Y D   copy IN with D added to channel 0 at (X, Y); print\n"
-        "                                   the copy's project hash\n"
-        "  --pixel FILE.exr X Y             print channel 0 at (X, Y)\n",
-        SSAO_GOLDEN_OUTPUT_DIR);
-}
+// The command line; false when --help was given.
+bool parse(int argc, char** argv, Options& o) {
+    CLI::App app("The project's golden tests: renders every case of tests/golden/ssao_golden.cpp "
+                 "with its pinned SSAO parameters and compares the project hash of each raw "
+                 "buffer with tests/golden/expected.txt. Without a mode: every case once, "
+                 "compared with the expectations.",
+                 "ssao_golden");
+    options::configure(app);
+    bool matrix = false, update = false;
+    int repeat = 0;
+    std::string dump;
+    std::vector<std::string> perturb, pixel;
+    const std::vector<CLI::Option*> modes = {
+        app.add_flag("--matrix", matrix,
+                     "every case in every cell: threads 1, 2, 3, 8 x SIMD paths scalar, sse4.1, "
+                     "avx2, avx512 (those this CPU runs), each SSAO path with the rasterizer's "
+                     "tile kernel of its ISA (SSAO_RASTER_ISA)"),
+        options::add_number(app, "--repeat", repeat, options::Bounds<int>{2, 100000}, "N",
+                            "render each case N times in one process; all renders must give the "
+                            "same bytes, and the golden hashes",
+                            ""),
+        app.add_flag("--update", update,
+                     "rewrite tests/golden/expected.txt and tests/golden/png/ (use "
+                     "scripts/update-golden.sh)"),
+        app.add_option("--dump", dump, "write each case's float buffers to DIR/CASE.BUFFER.exr")
+            ->type_name("DIR"),
+        app.add_option("--perturb", perturb,
+                       "copy IN with D added to channel 0 at image pixel (X, Y), top row first; "
+                       "print the copy's project hash (for the tests of 'ssao render --check')")
+            ->expected(5)
+            ->option_text("IN OUT X Y D"),
+        app.add_option("--pixel", pixel,
+                       "print channel 0 of FILE at image pixel (X, Y), top row first")
+            ->expected(3)
+            ->option_text("FILE X Y"),
+    };
+    for (CLI::Option* m : modes) m->group("Modes (one at most)");
+    std::vector<std::string> cases;
+    app.add_option("--cases", cases, "only these cases")->delimiter(',')->option_text("A,B");
+    options::add_value_option(
+        app, "--set", "SET",
+        [](const std::string& s) {
+            return s == "reduced" || s == "full" ? std::string()
+                                                 : "'" + s + "' is not reduced or full";
+        },
+        [&o](const std::string& s) { o.reduced = s == "reduced"; },
+        options::describe("the case set", "reduced|full", "full"));
+    int threads = 0;
+    CLI::Option* threads_opt = options::add_threads_option(
+        app, threads, "threads of the check and repeat modes", "all cores");
+    options::add_simd_option(app, o.simd, "SIMD path of the check and repeat modes");
+    std::string golden_dir = o.golden_dir.string(), output_dir = o.output_dir.string(),
+                expected_dir;
+    app.add_option("--golden-dir", golden_dir, "the expectations")
+        ->type_name("DIR")
+        ->description(options::describe("the expectations", "", golden_dir));
+    app.add_option("--output-dir", output_dir, "")
+        ->type_name("DIR")
+        ->description(options::describe("where mismatches write images", "", output_dir));
+    app.add_option("--expected-dir", expected_dir,
+                   "exact expected buffers from --dump, for difference images")
+        ->type_name("DIR");
+    const options::Bounds<int> pixel_bounds{0, 65535};
+    options::add_value_option(
+        app, "--inject-fault", "X,Y",
+        [pixel_bounds](const std::string& s) {
+            const size_t comma = s.find(',');
+            if (comma == std::string::npos) return "'" + s + "' is not X,Y";
+            std::string why = options::check_number(s.substr(0, comma), pixel_bounds, "X");
+            return why.empty() ? options::check_number(s.substr(comma + 1), pixel_bounds, "Y")
+                               : why;
+        },
+        [&o, pixel_bounds](const std::string& s) {
+            const size_t comma = s.find(',');
+            o.inject = {options::parse_number("X", s.substr(0, comma), pixel_bounds),
+                        options::parse_number("Y", s.substr(comma + 1), pixel_bounds)};
+        },
+        "flip the last bit of ao_raw at image pixel (X, Y) in every cell but the reference "
+        "(a self-test of the failure reports)");
+    if (!options::parse(app, argc, argv)) return false;
 
-Options parse(int argc, char** argv) {
-    Options o;
-    cli::Args a(argc, argv, 1);
-    while (!a.done()) {
-        const std::string arg = a.next();
-        if (arg == "--help" || arg == "-h") {
-            usage();
-            std::exit(0);
-        } else if (arg == "--matrix") {
-            o.mode = Options::Mode::matrix;
-        } else if (arg == "--update") {
-            o.mode = Options::Mode::update;
-        } else if (arg == "--repeat") {
-            o.mode = Options::Mode::repeat;
-            o.repeat = cli::parse_int(arg, a.value(arg), 2, 100000);
-        } else if (arg == "--dump") {
-            o.mode = Options::Mode::dump;
-            o.dump_dir = a.value(arg);
-        } else if (arg == "--perturb" || arg == "--pixel") {
-            o.mode = arg == "--perturb" ? Options::Mode::perturb : Options::Mode::pixel;
-            for (int k = 0; k < (arg == "--perturb" ? 5 : 3); ++k)
-                o.helper_args.push_back(a.value(arg));
-        } else if (arg == "--cases") {
-            std::stringstream s(a.value(arg));
-            for (std::string name; std::getline(s, name, ',');) o.only.insert(name);
-        } else if (arg == "--set") {
-            const std::string v = a.value(arg);
-            if (v != "reduced" && v != "full") throw Error("--set: 'reduced' or 'full'");
-            o.reduced = v == "reduced";
-        } else if (arg == "--threads") {
-            o.threads = cli::parse_int(arg, a.value(arg), 1, 1024);
-        } else if (arg == "--kernel") {
-            o.kernel = parse_simd_path(a.value(arg));
-        } else if (arg == "--golden-dir") {
-            o.golden_dir = a.value(arg);
-        } else if (arg == "--output-dir") {
-            o.output_dir = a.value(arg);
-        } else if (arg == "--expected-dir") {
-            o.expected_dir = a.value(arg);
-        } else if (arg == "--inject-fault") {
-            const std::string v = a.value(arg);
-            const size_t comma = v.find(',');
-            if (comma == std::string::npos) throw Error("--inject-fault X,Y");
-            o.inject = {cli::parse_int(arg, v.substr(0, comma), 0, 65535),
-                        cli::parse_int(arg, v.substr(comma + 1), 0, 65535)};
-        } else {
-            throw Error("unknown argument " + arg + " (try --help)");
-        }
-    }
-    return o;
+    std::string given;
+    for (CLI::Option* m : modes)
+        if (m->count()) given += (given.empty() ? "" : " and ") + m->get_name();
+    if (given.find(" and ") != std::string::npos) throw Error(given + ": one mode at most");
+    if (matrix) o.mode = Options::Mode::matrix;
+    if (update) o.mode = Options::Mode::update;
+    if (repeat) o.mode = Options::Mode::repeat, o.repeat = repeat;
+    if (!dump.empty()) o.mode = Options::Mode::dump, o.dump_dir = dump;
+    if (!perturb.empty()) o.mode = Options::Mode::perturb, o.helper_args = perturb;
+    if (!pixel.empty()) o.mode = Options::Mode::pixel, o.helper_args = pixel;
+    o.only.insert(cases.begin(), cases.end());
+    if (threads_opt->count()) o.threads = threads;
+    o.golden_dir = golden_dir;
+    o.output_dir = output_dir;
+    o.expected_dir = expected_dir;
+    return true;
 }
 
 std::vector<Case> selected_cases(const Options& o) {
@@ -623,9 +643,9 @@ std::vector<Cell> matrix_cells() {
     std::vector<Cell> cells;
     std::printf("matrix kernels (ssao path/raster tile kernel):");
     const std::pair<SimdPath, const char*> kernels[] = {{SimdPath::scalar, "sse4.1"},
-                                                          {SimdPath::sse41, "sse4.1"},
-                                                          {SimdPath::avx2, "avx2"},
-                                                          {SimdPath::avx512, "avx512"}};
+                                                        {SimdPath::sse41, "sse4.1"},
+                                                        {SimdPath::avx2, "avx2"},
+                                                        {SimdPath::avx512, "avx512"}};
     for (const auto& [k, raster] : kernels)
         if (simd_path_supported(k)) {
             std::printf(" %s/%s", to_string(k), raster);
@@ -757,7 +777,7 @@ int run_checks(const Options& o, const std::vector<Case>& cases) {
     if (o.mode == Options::Mode::matrix)
         cells = matrix_cells();
     else
-        cells = {{o.threads.value_or(hardware_threads()), o.kernel}};
+        cells = {{o.threads.value_or(hardware_threads()), o.simd}};
     const int repeats = o.mode == Options::Mode::repeat ? o.repeat : 1;
     int renders = 0;
     for (const Case& c : cases) {
@@ -844,14 +864,15 @@ int run_helper(const Options& o) {
     FloatPlane planes[3];
     const int n = io::read_exr(a[0], planes, 3);
     const int i = o.mode == Options::Mode::perturb ? 2 : 1;
-    const int x = cli::parse_int("X", a[i], 0, planes[0].width() - 1);
-    const int y = cli::parse_int("Y", a[i + 1], 0, planes[0].height() - 1);
+    const int x = options::parse_number("X", a[i], options::Bounds<int>{0, planes[0].width() - 1});
+    const int y =
+        options::parse_number("Y", a[i + 1], options::Bounds<int>{0, planes[0].height() - 1});
     float& v = planes[0].at(x, planes[0].height() - 1 - y);
     if (o.mode == Options::Mode::pixel) {
         std::printf("%.9g\n", double(v));
         return 0;
     }
-    v += cli::parse_float("D", a[4], -1e30f, 1e30f);
+    v += options::parse_number("D", a[4], options::Bounds<float>{-1e30f, 1e30f});
     const FloatPlane* channels[3] = {&planes[0], &planes[1], &planes[2]};
     io::write_exr(a[1], channels, n);
     std::printf("%s\n", hash_hex(hash_planes(channels, n)).c_str()); // the new file's hash
@@ -876,7 +897,8 @@ int run_dump(const Options& o, const std::vector<Case>& cases) {
 
 int main(int argc, char** argv) {
     try {
-        const Options o = parse(argc, argv);
+        Options o;
+        if (!parse(argc, argv, o)) return 0;
         const std::vector<Case> cases = selected_cases(o);
         if (o.mode == Options::Mode::perturb || o.mode == Options::Mode::pixel)
             return run_helper(o);

@@ -25,6 +25,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)         # the tools' command lines (tool/options/)
+find_package(nlohmann_json CONFIG REQUIRED) # the tools' JSON output (tool/json_values.h)
 # OpenImageIO 2.4's CMake package names /usr/include/opencv4 as an include directory, which breaks
 # the generate step when OpenCV's headers are absent; pkg-config describes the same library cleanly.
 find_package(PkgConfig REQUIRED)

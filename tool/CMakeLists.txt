@@ -8,7 +8,8 @@ target_link_libraries(ssao_io PUBLIC ssao::ssao PkgConfig::OIIO PRIVATE ssao_bui
 
 add_executable(ssao_cli main.cpp render_command.cpp bench_command.cpp)
 set_target_properties(ssao_cli PROPERTIES OUTPUT_NAME ssao)
-target_link_libraries(ssao_cli PRIVATE ssao_io ssao_options ssao::ssao ssao_build_flags)
+target_link_libraries(ssao_cli PRIVATE ssao_io ssao_options ssao::ssao nlohmann_json::nlohmann_json
+                               ssao_build_flags)
 install(TARGETS ssao_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `ssao bench` reports how it was built (docs/bench-score.md): compiler, build type, and the flags

@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "bench_workload.h"
+#include "json_values.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/core/parallel.h"
 #include "ssao/options/cli.h"
@@ -79,11 +80,9 @@ double round_decimals(double x, int decimals) {
     return std::round(x * f) / f;
 }
 
-// x as the JSON prints it with 3 decimals, read back: the value a reader of the JSON gets.
+// x as the JSON carries it, to the microsecond: the value a reader of the JSON gets.
 double as_printed_3(double x) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3f", x);
-    return std::strtod(buf, nullptr);
+    return json_fixed(x, 3);
 }
 
 double median_of(std::vector<double> v) {
@@ -356,100 +355,79 @@ std::filesystem::path meshes_dir(const BenchOptions& o) {
 // --- JSON
 // ------------------------------------------------------------------------------------------
 
-std::string jstr(const std::string& s) {
-    std::string r = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            r += '\\';
-            r += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            r += buf;
-        } else {
-            r += c;
-        }
-    }
-    return r + "\"";
+Json jstat(const Stat& s) {
+    return {{"median", s.median},
+            {"min", s.min},
+            {"max", s.max},
+            {"mad", s.mad},
+            {"samples", s.samples}};
 }
 
-std::string jnum(double v, int decimals) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
+Json jhashes(const FrameHashes& h) {
+    return {{"depth", hash_hex(h.depth)},
+            {"normal", hash_hex(h.normal)},
+            {"prim_id", hash_hex(h.prim_id)},
+            {"ao_raw", hash_hex(h.ao_raw)},
+            {"ao", hash_hex(h.ao)}};
 }
 
-std::string jstrings(const std::vector<std::string>& v) {
-    std::string r = "[";
-    for (size_t i = 0; i < v.size(); ++i) r += (i ? ", " : "") + jstr(v[i]);
-    return r + "]";
+Json jparams(const SsaoParams& p) {
+    return {{"method", to_string(p.method)},
+            {"samples", p.sampling.samples},
+            {"radius", json_float(p.occlusion.radius)},
+            {"bias", json_float(p.occlusion.bias)},
+            {"falloff_power", p.occlusion.falloff_power},
+            {"noise_size", p.sampling.noise_size},
+            {"seed", p.sampling.seed},
+            {"hemisphere", p.sampling.hemisphere},
+            {"blur", to_string(p.blur.mode)},
+            {"blur_size", p.blur.size},
+            {"blur_depth_tolerance", json_float(p.blur.depth_tolerance)}};
 }
 
-std::string jstat(const Stat& s) {
-    std::string r = "{\"median\": " + jnum(s.median, 3) + ", \"min\": " + jnum(s.min, 3) +
-                    ", \"max\": " + jnum(s.max, 3) + ", \"mad\": " + jnum(s.mad, 3) +
-                    ", \"samples\": [";
-    for (size_t i = 0; i < s.samples.size(); ++i) r += (i ? ", " : "") + jnum(s.samples[i], 3);
-    return r + "]}";
-}
-
-std::string jhashes(const FrameHashes& h) {
-    return "{\"depth\": \"" + hash_hex(h.depth) + "\", \"normal\": \"" + hash_hex(h.normal) +
-           "\", \"prim_id\": \"" + hash_hex(h.prim_id) + "\", \"ao_raw\": \"" + hash_hex(h.ao_raw) +
-           "\", \"ao\": \"" + hash_hex(h.ao) + "\"}";
-}
-
-std::string jparams(const SsaoParams& p) {
-    return "{\"samples\": " + std::to_string(p.sampling.samples) +
-           ", \"radius\": " + jnum(double(p.occlusion.radius), 6) +
-           ", \"bias\": " + jnum(double(p.occlusion.bias), 6) +
-           ", \"falloff_power\": " + std::to_string(p.occlusion.falloff_power) +
-           ", \"noise_size\": " + std::to_string(p.sampling.noise_size) +
-           ", \"seed\": " + std::to_string(p.sampling.seed) +
-           ", \"hemisphere\": " + (p.sampling.hemisphere ? "true" : "false") +
-           ", \"blur\": " + jstr(to_string(p.blur.mode)) +
-           ", \"blur_size\": " + std::to_string(p.blur.size) +
-           ", \"blur_depth_tolerance\": " + jnum(double(p.blur.depth_tolerance), 6) + "}";
-}
-
-std::string jworkload(const Result& res, Repeats rep) {
+Json jworkload(const Result& res, Repeats rep) {
     const Workload& w = res.w;
-    std::string r = "  {\"name\": " + jstr(w.name) + ", \"version\": " + jstr(w.version) +
-                    ", \"width\": " + std::to_string(w.width) +
-                    ", \"height\": " + std::to_string(w.height) +
-                    ", \"warmup_frames\": " + std::to_string(rep.warmup) +
-                    ", \"timed_frames\": " + std::to_string(rep.timed) + ",\n   \"scenes\": [";
-    for (size_t i = 0; i < w.scenes.size(); ++i)
-        r += std::string(i ? ", " : "") + "{\"name\": " + jstr(w.scenes[i].name) +
-             ", \"triangles\": " + std::to_string(w.scenes[i].mesh.triangle_count()) + "}";
-    r += "],\n   \"items\": [";
-    for (size_t i = 0; i < w.items.size(); ++i) {
-        const Item& it = w.items[i];
-        r += std::string(i ? ",\n             " : "") + "{\"name\": " + jstr(it.name) +
-             ", \"scene\": " + jstr(w.scenes[it.scene].name) +
-             ", \"preset\": " + jstr(to_string(it.preset)) + ", \"params\": " + jparams(it.params) +
-             "}";
+    Json j;
+    j["name"] = w.name;
+    j["version"] = w.version;
+    j["width"] = w.width;
+    j["height"] = w.height;
+    j["warmup_frames"] = rep.warmup;
+    j["timed_frames"] = rep.timed;
+    j["scenes"] = Json::array();
+    for (const workload::BenchScene& s : w.scenes)
+        j["scenes"].push_back({{"name", s.name}, {"triangles", s.mesh.triangle_count()}});
+    j["items"] = Json::array();
+    for (const Item& it : w.items)
+        j["items"].push_back({{"name", it.name},
+                              {"scene", w.scenes[it.scene].name},
+                              {"preset", to_string(it.preset)},
+                              {"params", jparams(it.params)}});
+    j["runs"] = Json::array();
+    for (const Run& x : res.runs) {
+        Json r;
+        r["item"] = x.item;
+        r["threads"] = x.threads;
+        r["kernel"] = to_string(x.path);
+        r["valid"] = x.valid();
+        r["frames_checked"] = x.frames_checked;
+        r["frames_invalid"] = x.frames_invalid;
+        r["hashes"] = jhashes(x.last);
+        r["problems"] = x.problems;
+        r["raster_ms"] = jstat(x.raster_s);
+        r["ssao_ms"] = jstat(x.ssao_s);
+        r["blur_ms"] = jstat(x.blur_s);
+        r["frame_ms"] = jstat(x.frame_s);
+        r["fps"] = json_fixed(x.fps, 3);
+        r["ssao_mpx_samples_per_s"] = json_fixed(x.mpx_samples_per_s, 3);
+        j["runs"].push_back(std::move(r));
     }
-    r += "],\n   \"runs\": [";
-    for (size_t i = 0; i < res.runs.size(); ++i) {
-        const Run& x = res.runs[i];
-        r += std::string(i ? ",\n" : "\n") + "    {\"item\": " + jstr(x.item) +
-             ", \"threads\": " + std::to_string(x.threads) +
-             ", \"kernel\": " + jstr(to_string(x.path)) +
-             ", \"valid\": " + (x.valid() ? "true" : "false") +
-             ", \"frames_checked\": " + std::to_string(x.frames_checked) +
-             ", \"frames_invalid\": " + std::to_string(x.frames_invalid) +
-             ",\n     \"hashes\": " + jhashes(x.last) + ", \"problems\": " + jstrings(x.problems) +
-             ",\n     \"raster_ms\": " + jstat(x.raster_s) +
-             ",\n     \"ssao_ms\": " + jstat(x.ssao_s) + ",\n     \"blur_ms\": " + jstat(x.blur_s) +
-             ",\n     \"frame_ms\": " + jstat(x.frame_s) + ",\n     \"fps\": " + jnum(x.fps, 3) +
-             ", \"ssao_mpx_samples_per_s\": " + jnum(x.mpx_samples_per_s, 3) + "}";
-    }
-    r += "],\n   \"scores\": {\"single_thread\": " + jnum(res.score_st, 1) +
-         ", \"multi_thread\": " + jnum(res.score_mt, 1) + ", \"scaling\": " + jnum(res.scaling, 2) +
-         "},\n   \"valid\": " + (res.valid ? "true" : "false") +
-         ", \"problems\": " + jstrings(res.problems) + "}";
-    return r;
+    j["scores"] = {{"single_thread", json_fixed(res.score_st, 1)},
+                   {"multi_thread", json_fixed(res.score_mt, 1)},
+                   {"scaling", json_fixed(res.scaling, 2)}};
+    j["valid"] = res.valid;
+    j["problems"] = res.problems;
+    return j;
 }
 
 // --- human output
@@ -590,43 +568,42 @@ int bench_command(int argc, char** argv) {
 
     if (o.json) {
         const auto jload = [](const std::vector<double>& v) {
-            std::string r = "[";
-            for (size_t i = 0; i < v.size(); ++i) r += (i ? ", " : "") + jnum(v[i], 2);
-            return r + "]";
+            Json a = Json::array();
+            for (double x : v) a.push_back(json_fixed(x, 2));
+            return a;
         };
-        std::string kernels = "[";
-        for (size_t i = 0; i < supported.size(); ++i)
-            kernels += (i ? ", " : "") + jstr(to_string(supported[i]));
-        kernels += "]";
-        std::string s = "{\"benchmark\": \"ssao bench\", \"result\": ";
-        s += jstr(valid ? "VALID" : "INVALID");
-        s += ", \"valid\": " + std::string(valid ? "true" : "false");
-        s += ", \"quick\": " + std::string(o.quick ? "true" : "false");
-        s += ",\n \"score_definition\": \"docs/bench-score.md: score = 100000 / geometric mean "
-             "of the items' median frame_ms (as printed, in ms), rounded to 0.1; scaling = "
-             "multi_thread / single_thread, rounded to 0.01\"";
-        s += ",\n \"date_utc\": " + jstr(date) + ", \"wall_s\": " + jnum(wall_s, 1) +
-             ", \"cpu_s\": " + jnum(cpu_s, 1) +
-             ", \"load_average\": {\"start\": " + jload(load_start) +
-             ", \"end\": " + jload(load_end) + "}";
-        s += ",\n \"machine\": {\"cpu_model\": " + jstr(cpu_model()) +
-             ", \"logical_cores\": " + std::to_string(hardware_threads()) +
-             ", \"affinity_cpus\": " + std::to_string(affinity_cpus()) +
-             ", \"os\": " + jstr(os_name()) +
-             ",\n  \"kernel_requested\": " + jstr(to_string(o.simd)) +
-             ", \"kernel\": " + jstr(to_string(path)) + ", \"kernels_supported\": " + kernels +
-             ", \"raster_kernel\": " + jstr(raster) +
-             ",\n  \"compiler\": {\"id\": " + jstr(SSAO_BENCH_COMPILER_ID) +
-             ", \"version\": " + jstr(SSAO_BENCH_COMPILER_VERSION) +
-             ", \"build_type\": " + jstr(SSAO_BENCH_BUILD_TYPE) +
-             ", \"flags\": " + jstr(compiler_flags()) +
-             "}, \"library_version\": " + jstr(SSAO_VERSION) + "}";
-        s += ",\n \"threads\": {\"single\": 1, \"multi\": " + std::to_string(threads_mt) + "}";
-        s += ",\n \"workloads\": [\n";
-        for (size_t i = 0; i < results.size(); ++i)
-            s += (i ? ",\n" : "") + jworkload(results[i], rep);
-        s += "]}\n";
-        std::fputs(s.c_str(), stdout);
+        Json kernels = Json::array();
+        for (SimdPath p : supported) kernels.push_back(to_string(p));
+        Json j;
+        j["benchmark"] = "ssao bench";
+        j["result"] = valid ? "VALID" : "INVALID";
+        j["valid"] = valid;
+        j["quick"] = o.quick;
+        j["score_definition"] = "docs/bench-score.md: score = 100000 / geometric mean of the "
+                                "items' median frame_ms (as printed, in ms), rounded to 0.1; "
+                                "scaling = multi_thread / single_thread, rounded to 0.01";
+        j["date_utc"] = date;
+        j["wall_s"] = json_fixed(wall_s, 1);
+        j["cpu_s"] = json_fixed(cpu_s, 1);
+        j["load_average"] = {{"start", jload(load_start)}, {"end", jload(load_end)}};
+        j["machine"] = {{"cpu_model", cpu_model()},
+                        {"logical_cores", hardware_threads()},
+                        {"affinity_cpus", affinity_cpus()},
+                        {"os", os_name()},
+                        {"kernel_requested", to_string(o.simd)},
+                        {"kernel", to_string(path)},
+                        {"kernels_supported", kernels},
+                        {"raster_kernel", raster},
+                        {"compiler",
+                         {{"id", SSAO_BENCH_COMPILER_ID},
+                          {"version", SSAO_BENCH_COMPILER_VERSION},
+                          {"build_type", SSAO_BENCH_BUILD_TYPE},
+                          {"flags", compiler_flags()}}},
+                        {"library_version", SSAO_VERSION}};
+        j["threads"] = {{"single", 1}, {"multi", threads_mt}};
+        j["workloads"] = Json::array();
+        for (const Result& r : results) j["workloads"].push_back(jworkload(r, rep));
+        std::fputs(json_text(j).c_str(), stdout);
     } else {
         std::printf("ssao bench %s%s: %s, %d logical cores; SSAO kernel %s, raster kernel %s; "
                     "%s %s %s (%s)\n",

@@ -10,6 +10,7 @@
 #include "check_command.h"
 #include "commands.h"
 #include "image_io.h"
+#include "json_values.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/core/parallel.h"
 #include "ssao/options/ao_options.h"
@@ -59,21 +60,6 @@ FloatPlane shade(const Frame& f, const Projection& p) {
             out.at(x, y) = 0.45f * f.ao.at(x, y) + 0.55f * facing;
         }
     return out;
-}
-
-std::string json_escape(const std::string& s) {
-    std::string r;
-    for (char c : s) {
-        if (c == '"' || c == '\\') r += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            r += buf;
-        } else {
-            r += c;
-        }
-    }
-    return r;
 }
 
 // The command line; false when --help was given.
@@ -154,23 +140,30 @@ int render_command(int argc, char** argv) {
 
     const FrameHashes h = hash_frame(frame);
     if (o.json) {
-        std::printf("{\"file\": \"%s\", \"width\": %d, \"height\": %d, \"triangles\": %zu, "
-                    "\"threads\": %d, \"kernel\": \"%s\", \"samples\": %d, \"radius\": %.9g, "
-                    "\"bias\": %.9g, \"falloff\": %d, \"blur\": \"%s\", \"repeat\": %d,\n"
-                    " \"median_ms\": {\"raster\": %.4f, \"ssao\": %.4f, \"blur\": %.4f, "
-                    "\"total\": %.4f},\n"
-                    " \"hashes\": {\"depth\": \"%s\", \"normal\": \"%s\", \"prim_id\": \"%s\", "
-                    "\"ao_raw\": \"%s\", \"ao\": \"%s\"},\n \"outputs\": [",
-                    json_escape(o.file).c_str(), g.width(), g.height(), scene.mesh.triangle_count(),
-                    threads, to_string(frame.path), params.sampling.samples,
-                    params.occlusion.radius, params.occlusion.bias, params.occlusion.falloff_power,
-                    to_string(params.blur.mode), o.repeat, median(raster_ms), median(ssao_ms),
-                    median(blur_ms), median(total_ms), hash_hex(h.depth).c_str(),
-                    hash_hex(h.normal).c_str(), hash_hex(h.prim_id).c_str(),
-                    hash_hex(h.ao_raw).c_str(), hash_hex(h.ao).c_str());
-        for (size_t i = 0; i < outputs.size(); ++i)
-            std::printf("%s\"%s\"", i ? ", " : "", json_escape(outputs[i]).c_str());
-        std::printf("]}\n");
+        Json j;
+        j["file"] = o.file;
+        j["width"] = g.width();
+        j["height"] = g.height();
+        j["triangles"] = scene.mesh.triangle_count();
+        j["threads"] = threads;
+        j["kernel"] = to_string(frame.path);
+        j["samples"] = params.sampling.samples;
+        j["radius"] = json_float(params.occlusion.radius);
+        j["bias"] = json_float(params.occlusion.bias);
+        j["falloff"] = params.occlusion.falloff_power;
+        j["blur"] = to_string(params.blur.mode);
+        j["repeat"] = o.repeat;
+        j["median_ms"] = {{"raster", json_fixed(median(raster_ms), 4)},
+                          {"ssao", json_fixed(median(ssao_ms), 4)},
+                          {"blur", json_fixed(median(blur_ms), 4)},
+                          {"total", json_fixed(median(total_ms), 4)}};
+        j["hashes"] = {{"depth", hash_hex(h.depth)},
+                       {"normal", hash_hex(h.normal)},
+                       {"prim_id", hash_hex(h.prim_id)},
+                       {"ao_raw", hash_hex(h.ao_raw)},
+                       {"ao", hash_hex(h.ao)}};
+        j["outputs"] = outputs;
+        std::fputs(json_text(j).c_str(), stdout);
     } else {
         std::printf("%s: %dx%d, %zu triangles, %d thread%s, kernel %s, %d samples, radius %g, "
                     "blur %s\n",

@@ -9,11 +9,9 @@
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +19,7 @@
 #include <glm/vec3.hpp>
 
 #include "ssao/ao/pipeline.h"
+#include "ssao/scenes/builtin.h"
 #include "ssao/scenes/scene.h"
 
 namespace ssao::workload {
@@ -55,6 +54,8 @@ inline SsaoParams preset_params(Preset p, float radius) {
 
 // --- procedural geometry (only + - * / and sqrt)
 // ---------------------------------------------------
+// The floor and the balls are the scenes library's grid_plane and icosphere
+// (ssao/scenes/builtin.h); the subdivided boxes are built here.
 
 namespace detail {
 
@@ -67,24 +68,6 @@ inline void append_placed(Mesh& dst, const Mesh& part, glm::vec3 scale, glm::vec
                                    p.z * scale.z + translate.z);
     dst.normals.insert(dst.normals.end(), part.normals.begin(), part.normals.end());
     for (uint32_t i : part.indices) dst.indices.push_back(base + i);
-}
-
-// Square [-0.5, 0.5]^2 in xz at y = 0, n x n quads sharing vertices, facing +y.
-inline Mesh grid_plane(int n) {
-    Mesh m;
-    const float step = 1.0f / static_cast<float>(n);
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) {
-            m.positions.emplace_back(-0.5f + step * static_cast<float>(i), 0.0f,
-                                     -0.5f + step * static_cast<float>(j));
-            m.normals.emplace_back(0.0f, 1.0f, 0.0f);
-        }
-    const auto at = [n](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) // counter-clockwise seen from +y
-            m.indices.insert(m.indices.end(), {at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j),
-                                               at(i, j + 1), at(i + 1, j + 1)});
-    return m;
 }
 
 // Closed cube [-0.5, 0.5]^3, each face an n x n grid with its own vertices and flat normal. With n
@@ -115,53 +98,6 @@ inline Mesh subdivided_box(int n) {
                     m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1),
                                                        at(i, j), at(i + 1, j + 1), at(i, j + 1)});
         }
-    return m;
-}
-
-// Icosahedron subdivided `levels` times onto the sphere of radius 0.5 (20 * 4^levels triangles),
-// normals the unit directions, computed in double.
-inline Mesh icosphere(int levels) {
-    const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-    std::vector<glm::dvec3> dirs = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                                    {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                                    {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    std::vector<uint32_t> tris = {0, 11, 5, 0, 5,  1,  0,  1,  7,  0,  7, 10, 0, 10, 11,
-                                  1, 5,  9, 5, 11, 4,  11, 10, 2,  10, 7, 6,  7, 1,  8,
-                                  3, 9,  4, 3, 4,  2,  3,  2,  6,  3,  6, 8,  3, 8,  9,
-                                  4, 9,  5, 2, 4,  11, 6,  2,  10, 8,  6, 7,  9, 8,  1};
-    const auto unit = [](const glm::dvec3& v) {
-        const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-        return glm::dvec3(v.x / len, v.y / len, v.z / len);
-    };
-    for (auto& d : dirs) d = unit(d);
-    for (int level = 0; level < levels; ++level) {
-        std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoints;
-        const auto mid = [&](uint32_t a, uint32_t b) {
-            const auto key = std::minmax(a, b);
-            const auto it = midpoints.find(key);
-            if (it != midpoints.end()) return it->second;
-            dirs.push_back(unit((dirs[a] + dirs[b]) * 0.5));
-            const uint32_t idx = static_cast<uint32_t>(dirs.size() - 1);
-            midpoints.emplace(key, idx);
-            return idx;
-        };
-        std::vector<uint32_t> next;
-        next.reserve(tris.size() * 4);
-        for (size_t i = 0; i < tris.size(); i += 3) {
-            const uint32_t a = tris[i], b = tris[i + 1], c = tris[i + 2];
-            const uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-            next.insert(next.end(), {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca});
-        }
-        tris = std::move(next);
-    }
-    Mesh m;
-    for (const auto& d : dirs) {
-        m.normals.emplace_back(static_cast<float>(d.x), static_cast<float>(d.y),
-                               static_cast<float>(d.z));
-        m.positions.emplace_back(static_cast<float>(d.x * 0.5), static_cast<float>(d.y * 0.5),
-                                 static_cast<float>(d.z * 0.5));
-    }
-    m.indices = std::move(tris);
     return m;
 }
 
@@ -196,8 +132,8 @@ inline BenchScene blocks_scene(int width, int height) {
     BenchScene b;
     b.name = "blocks";
     b.radius = 0.5f;
-    const Mesh floor = detail::grid_plane(32), pedestal = detail::subdivided_box(8),
-               cube = detail::subdivided_box(4), ball = detail::icosphere(4);
+    const Mesh floor = grid_plane(32), pedestal = detail::subdivided_box(8),
+               cube = detail::subdivided_box(4), ball = icosphere(4);
     append_placed(b.mesh, floor, {40.0f, 1.0f, 40.0f}, {0.0f, 0.0f, 0.0f});
     for (int j = 0; j < 6; ++j)
         for (int i = 0; i < 8; ++i) {

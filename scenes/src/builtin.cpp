@@ -1,8 +1,10 @@
 // Procedural meshes, built from + - * / and sqrt only.
 #include <algorithm>
 #include <map>
+#include <string>
 #include <utility>
 
+#include "ssao/scenes/builtin.h"
 #include "ssao/scenes/scene.h"
 #include "vector_math.h"
 
@@ -22,8 +24,44 @@ void add_quad(Mesh& m, glm::vec3 corner, glm::vec3 du, glm::vec3 dv, glm::vec3 n
     m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
 }
 
-// Unit square in xz at y = 0, centred on the origin, n x n quads sharing vertices, facing +y.
-Mesh plane(int n) {
+// Closed unit cube centred on the origin, four vertices per face.
+Mesh box() {
+    Mesh m;
+    const glm::vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (int a = 0; a < 3; ++a)
+        for (const float sign : {1.0f, -1.0f}) {
+            const glm::vec3 n = axes[a] * sign, u = axes[(a + 1) % 3], v = axes[(a + 2) % 3];
+            add_quad(m, n * 0.5f - u * 0.5f - v * 0.5f, u, v, n);
+        }
+    return m;
+}
+
+// A closed staircase of n steps filling [-0.5, 0.5] x [0, 1] x [-0.5, 0.5]: the first step at the
+// front (+z), rising towards -z. Flat-shaded faces, split on the n x n grid so that no edge ends
+// inside another (no T-junctions, no cracks).
+Mesh stairs(int n) {
+    Mesh m;
+    const float h = 1.0f / static_cast<float>(n);
+    const glm::vec3 X(1, 0, 0), Y(0, h, 0), Z(0, 0, -h);
+    for (int i = 0; i < n; ++i) {
+        const float front = 0.5f - h * static_cast<float>(i), top = h * static_cast<float>(i + 1);
+        add_quad(m, {-0.5f, top, front}, X, Z, {0, 1, 0});                        // tread
+        add_quad(m, {-0.5f, top - h, front}, X, Y, {0, 0, 1});                    // riser
+        add_quad(m, {-0.5f, 0.0f, front}, X, Z, {0, -1, 0});                      // bottom
+        add_quad(m, {-0.5f, h * static_cast<float>(i), -0.5f}, X, Y, {0, 0, -1}); // back
+        for (int k = 0; k <= i; ++k) {                                            // sides
+            add_quad(m, {-0.5f, h * static_cast<float>(k), front}, Y, Z, {-1, 0, 0});
+            add_quad(m, {0.5f, h * static_cast<float>(k), front}, Y, Z, {1, 0, 0});
+        }
+    }
+    return m;
+}
+
+} // namespace
+
+Mesh grid_plane(int n) {
+    if (n < 1 || n > 4096)
+        throw Error("grid_plane: n = " + std::to_string(n) + " is not in 1..4096");
     Mesh m;
     const float step = 1.0f / static_cast<float>(n);
     for (int j = 0; j <= n; ++j)
@@ -41,21 +79,9 @@ Mesh plane(int n) {
     return m;
 }
 
-// Closed unit cube centred on the origin, four vertices per face.
-Mesh box() {
-    Mesh m;
-    const glm::vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    for (int a = 0; a < 3; ++a)
-        for (const float sign : {1.0f, -1.0f}) {
-            const glm::vec3 n = axes[a] * sign, u = axes[(a + 1) % 3], v = axes[(a + 2) % 3];
-            add_quad(m, n * 0.5f - u * 0.5f - v * 0.5f, u, v, n);
-        }
-    return m;
-}
-
-// Icosahedron subdivided `levels` times, projected to the sphere of radius 0.5 (normals are the
-// unit directions).
-Mesh sphere(int levels) {
+Mesh icosphere(int levels) {
+    if (levels < 0 || levels > 8)
+        throw Error("icosphere: levels = " + std::to_string(levels) + " is not in 0..8");
     const double t = (1.0 + std::sqrt(5.0)) / 2.0;
     std::vector<glm::dvec3> dirs = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
                                     {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
@@ -100,33 +126,10 @@ Mesh sphere(int levels) {
     return m;
 }
 
-// A closed staircase of n steps filling [-0.5, 0.5] x [0, 1] x [-0.5, 0.5]: the first step at the
-// front (+z), rising towards -z. Flat-shaded faces, split on the n x n grid so that no edge ends
-// inside another (no T-junctions, no cracks).
-Mesh stairs(int n) {
-    Mesh m;
-    const float h = 1.0f / static_cast<float>(n);
-    const glm::vec3 X(1, 0, 0), Y(0, h, 0), Z(0, 0, -h);
-    for (int i = 0; i < n; ++i) {
-        const float front = 0.5f - h * static_cast<float>(i), top = h * static_cast<float>(i + 1);
-        add_quad(m, {-0.5f, top, front}, X, Z, {0, 1, 0});                        // tread
-        add_quad(m, {-0.5f, top - h, front}, X, Y, {0, 0, 1});                    // riser
-        add_quad(m, {-0.5f, 0.0f, front}, X, Z, {0, -1, 0});                      // bottom
-        add_quad(m, {-0.5f, h * static_cast<float>(i), -0.5f}, X, Y, {0, 0, -1}); // back
-        for (int k = 0; k <= i; ++k) {                                            // sides
-            add_quad(m, {-0.5f, h * static_cast<float>(k), front}, Y, Z, {-1, 0, 0});
-            add_quad(m, {0.5f, h * static_cast<float>(k), front}, Y, Z, {1, 0, 0});
-        }
-    }
-    return m;
-}
-
-} // namespace
-
 Mesh builtin_mesh(const std::string& name) {
-    if (name == "plane") return plane(16);
+    if (name == "plane") return grid_plane(16);
     if (name == "box") return box();
-    if (name == "sphere") return sphere(3);
+    if (name == "sphere") return icosphere(3);
     if (name == "stairs") return stairs(4);
     throw Error("unknown builtin mesh '" + name + "' (available: plane, box, sphere, stairs)");
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The determinism matrix beyond the default build. The default g++ Release build (-O3) runs the
-# full matrix in its ctest suite (golden.matrix: threads 1, 2, 3, 8 x kernels scalar, sse, avx2,
+# full matrix in its ctest suite (golden.matrix: threads 1, 2, 3, 8 x SIMD paths scalar, sse4.1, avx2,
 # avx512 where the CPU has it, every golden case). This script repeats it in three more builds:
 # g++ -O2, g++ -O3 -march=native and clang++ -O2. Each builds only ssao_golden and the libraries
 # it links (no tests, benchmarks or GLSL twin), then must reproduce tests/golden/expected.txt in
@@ -38,8 +38,8 @@ for b in "${builds[@]}"; do
     continue
   fi
   built=$SECONDS
-  if "$dir"/tool/golden/ssao_golden --matrix --set "$set_name" &&
-     "$dir"/tool/golden/ssao_golden --repeat 100 --threads 3 --cases builtin_stairs; then
+  if "$dir"/tests/golden/ssao_golden --matrix --set "$set_name" &&
+     "$dir"/tests/golden/ssao_golden --repeat 100 --threads 3 --cases builtin_stairs; then
     summary+=("$name: build $((built - start)) s, matrix + repeat $((SECONDS - built)) s, all equal")
   else
     summary+=("$name: build $((built - start)) s, DIFFERS from tests/golden/expected.txt (above)")

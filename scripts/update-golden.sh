@@ -14,8 +14,8 @@ jobs=$(nproc)
 
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j"$jobs" --target ssao_golden ssao_cli
-"$build"/tool/golden/ssao_golden --update
-"$build"/tool/golden/ssao_golden --matrix ||
+"$build"/tests/golden/ssao_golden --update
+"$build"/tests/golden/ssao_golden --matrix ||
   { echo "update-golden: the matrix disagrees with the new expectations; do not commit" >&2; exit 1; }
 
 # The consumer's goldens come from the installed tool, as its tests use it (scripts/test.sh).

@@ -15,3 +15,7 @@ catch_discover_tests(ssao_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 if(TARGET ssao_reference)
   target_link_libraries(ssao_tests PRIVATE ssao_reference)
 endif()
+
+# The project's own golden tests (tests/golden/README.md): ssao_golden and the golden.* and tool.*
+# ctests.
+add_subdirectory(golden)

@@ -31,10 +31,3 @@ set_property(SOURCE bench_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   SSAO_BENCH_BUILD_TYPE="$<CONFIG>"
   SSAO_BENCH_CXX_FLAGS="${_ssao_bench_flags}"
   SSAO_SHARED_DIR="${SSAO_BENCH_SHARED_DIR}")
-
-# The golden suite (tests/golden/): it links ssao_io and tests this tool's --check. This folder is
-# added before the top level enables testing, so it enables testing itself (else ctest skips it).
-if(SSAO_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/golden ${CMAKE_CURRENT_BINARY_DIR}/golden)
-endif()

@@ -1,6 +1,6 @@
 # The project's own golden tests (tests/golden/README.md): the ssao_golden program, the ctests of
 # the golden hashes, and the ctests of `ssao render --check` and ssao_add_golden_test().
-# Added from tool/CMakeLists.txt (which enables testing for it).
+# Added from tests/CMakeLists.txt.
 
 add_executable(ssao_golden ssao_golden.cpp)
 target_link_libraries(ssao_golden PRIVATE ssao_io ssao_options ssao::ssao ssao::scenes ssao_build_flags)

@@ -4,7 +4,7 @@ include(Catch)
 # One Catch2 binary for the whole suite; each test_*.cpp is one area (scenes, raster, ssao, ...).
 file(GLOB SSAO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(ssao_tests main.cpp test_support.cpp ${SSAO_TEST_SOURCES})
-target_link_libraries(ssao_tests PRIVATE ssao::ssao ssao::raster ssao::scenes Catch2::Catch2
+target_link_libraries(ssao_tests PRIVATE ssao::ssao ssao::raster ssao::scenes ssao_io Catch2::Catch2
                                          ssao_build_flags)
 get_filename_component(SSAO_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(ssao_tests PRIVATE

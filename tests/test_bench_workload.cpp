@@ -1,6 +1,6 @@
-// The workload of `ssao bench` (tool/bench_workload.h, header-only so that it is the same code
-// here): deterministic across threads and kernel paths, its expected-hash table current, and a
-// wrong hash really caught.
+// The workload of `ssao bench` (tool/include/ssao/tool/bench_workload.h, header-only so that it is
+// the same code here): deterministic across threads and kernel paths, its expected-hash table
+// current, and a wrong hash really caught.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "../tool/bench_workload.h"
 #include "ssao/core/parallel.h"
+#include "ssao/tool/bench_workload.h"
 
 using namespace ssao;
 
@@ -135,8 +135,8 @@ TEST_CASE("bench workload: the expected hashes are current", "[bench]") {
     const int threads = std::max(2, hardware_threads());
     for (const workload::Item& item : w.items) {
         INFO(item.name << " (" << w.version << ")");
-        const std::vector<std::string> p = workload::check_frame(
-            w, item.name, render_item(w, item, SimdPath::automatic, threads));
+        const std::vector<std::string> p =
+            workload::check_frame(w, item.name, render_item(w, item, SimdPath::automatic, threads));
         for (const std::string& line : p) UNSCOPED_INFO(line);
         CHECK(p.empty());
     }

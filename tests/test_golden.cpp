@@ -1,15 +1,16 @@
-// The bit-exact image comparison behind every golden test (tool/golden_check.h): what counts as a
-// difference, where the first one is (image coordinates, top row first) and how large the largest
-// is. The golden suite itself is tests/golden/ (ssao_golden, run by ctest as golden.*).
+// The bit-exact image comparison behind every golden test (tool/include/ssao/tool/golden_check.h):
+// what counts as a difference, where the first one is (image coordinates, top row first) and how
+// large the largest is. The golden suite itself is tests/golden/ (ssao_golden, run by ctest as
+// golden.*).
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 
-#include "../tool/golden_check.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/scenes/scene.h"
+#include "ssao/tool/golden_check.h"
 
 using namespace ssao;
 using golden::compare_images;

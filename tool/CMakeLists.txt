@@ -2,8 +2,10 @@
 # here, at the edge, through OpenImageIO.
 add_subdirectory(options)
 
+# ssao_io: the tool's reusable pieces (include/ssao/tool/): image files, golden comparisons and
+# `render --check`, and the bench workload; linked by ssao, ssao_gl, ssao_golden and the tests.
 add_library(ssao_io STATIC image_io.cpp check_command.cpp)
-target_include_directories(ssao_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ssao_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ssao_io PUBLIC ssao::ssao PkgConfig::OIIO PRIVATE ssao_build_flags)
 
 add_executable(ssao_cli main.cpp render_command.cpp bench_command.cpp)

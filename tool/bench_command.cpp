@@ -18,12 +18,12 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
-#include "bench_workload.h"
 #include "json_values.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/core/parallel.h"
 #include "ssao/options/cli.h"
 #include "ssao/raster/rasterizer.h"
+#include "ssao/tool/bench_workload.h"
 
 #ifndef SSAO_VERSION
 #define SSAO_VERSION "unknown"
@@ -475,7 +475,7 @@ int print_hashes(const std::vector<Workload>& workloads, int threads, SimdPath k
                       ") at " + std::to_string(w.width) + "x" + std::to_string(w.height) +
                       ", ssao " SSAO_VERSION);
         out.push_back("// paste between the @@" + w.name +
-                      "-hashes and @@end lines of tool/bench_workload.h");
+                      "-hashes and @@end lines of tool/include/ssao/tool/bench_workload.h");
         for (const Item& item : w.items) {
             const workload::BenchScene& s = w.scenes[item.scene];
             progress.frame(w.name + " " + item.name, 1, 2, false, true);
@@ -526,7 +526,7 @@ bool parse(int argc, char** argv, BenchOptions& o) {
         ->type_name("DIR");
     app.add_flag("--print-hashes", o.print_hashes,
                  "render each item once and print the expected-hash table to paste into "
-                 "tool/bench_workload.h (only when the workload changes)");
+                 "tool/include/ssao/tool/bench_workload.h (only when the workload changes)");
     return options::parse(app, argc, argv);
 }
 

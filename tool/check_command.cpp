@@ -1,4 +1,4 @@
-#include "check_command.h"
+#include "ssao/tool/check_command.h"
 
 #include <cstdio>
 #include <system_error>
@@ -6,9 +6,9 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include "golden_check.h"
-#include "image_io.h"
 #include "ssao/scenes/mesh.h"
+#include "ssao/tool/golden_check.h"
+#include "ssao/tool/image_io.h"
 
 namespace ssao::golden {
 

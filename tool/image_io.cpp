@@ -1,4 +1,4 @@
-#include "image_io.h"
+#include "ssao/tool/image_io.h"
 
 #include <cmath>
 #include <system_error>

@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "check_command.h"
 #include "commands.h"
-#include "image_io.h"
 #include "json_values.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/core/parallel.h"
 #include "ssao/options/ao_options.h"
 #include "ssao/options/cli.h"
 #include "ssao/scenes/scene.h"
+#include "ssao/tool/check_command.h"
+#include "ssao/tool/image_io.h"
 
 namespace ssao::cli {
 

@@ -6,9 +6,9 @@
 
 #include "commands.h"
 #include "gl_options.h"
-#include "image_io.h"
 #include "ssao/glsl_twin/gl_renderer.h"
 #include "ssao/options/cli.h"
+#include "ssao/tool/image_io.h"
 
 namespace ssao::glsl::cli {
 

@@ -21,13 +21,13 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "check_command.h"
-#include "golden_check.h"
-#include "image_io.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/core/parallel.h"
 #include "ssao/options/cli.h"
 #include "ssao/scenes/scene.h"
+#include "ssao/tool/check_command.h"
+#include "ssao/tool/golden_check.h"
+#include "ssao/tool/image_io.h"
 
 namespace fs = std::filesystem;
 using namespace ssao;

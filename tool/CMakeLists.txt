@@ -16,7 +16,6 @@ install(TARGETS ssao_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `ssao bench` reports how it was built (docs/bench-score.md): compiler, build type, and the flags
 # every project source gets (global + build type + ssao_build_flags).
-get_filename_component(SSAO_BENCH_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 get_target_property(_ssao_bench_det ssao_build_flags INTERFACE_COMPILE_OPTIONS)
 list(JOIN _ssao_bench_det " " _ssao_bench_det)
 set(_ssao_bench_flags "${CMAKE_CXX_FLAGS}")
@@ -31,5 +30,4 @@ set_property(SOURCE bench_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   SSAO_BENCH_COMPILER_ID="${CMAKE_CXX_COMPILER_ID}"
   SSAO_BENCH_COMPILER_VERSION="${CMAKE_CXX_COMPILER_VERSION}"
   SSAO_BENCH_BUILD_TYPE="$<CONFIG>"
-  SSAO_BENCH_CXX_FLAGS="${_ssao_bench_flags}"
-  SSAO_SHARED_DIR="${SSAO_BENCH_SHARED_DIR}")
+  SSAO_BENCH_CXX_FLAGS="${_ssao_bench_flags}")

@@ -40,9 +40,6 @@
 #ifndef SSAO_BENCH_CXX_FLAGS
 #define SSAO_BENCH_CXX_FLAGS "unknown"
 #endif
-#ifndef SSAO_SHARED_DIR
-#define SSAO_SHARED_DIR "../shared"
-#endif
 
 namespace ssao::cli {
 
@@ -345,11 +342,13 @@ std::vector<SimdPath> supported_paths() {
     return v;
 }
 
+// The shared meshes of the extended workload: not part of the tool, so they must be named.
 std::filesystem::path meshes_dir(const BenchOptions& o) {
     if (!o.meshes.empty()) return o.meshes;
-    if (const char* env = std::getenv("SSAO_SHARED_DIR"))
+    if (const char* env = std::getenv("SSAO_SHARED_DIR"); env && *env)
         return std::filesystem::path(env) / "meshes";
-    return std::filesystem::path(SSAO_SHARED_DIR) / "meshes";
+    throw Error("bench --extended: the shared meshes are not part of the tool; name their folder "
+                "with --meshes DIR or SSAO_SHARED_DIR (DIR/meshes)");
 }
 
 // --- JSON
@@ -501,13 +500,14 @@ int print_hashes(const std::vector<Workload>& workloads, int threads, SimdPath k
 
 // The command line; false when --help was given.
 bool parse(int argc, char** argv, BenchOptions& o) {
-    CLI::App app("Renders the fixed workload " + std::string(workload::kStandardVersion) +
-                     " (2 procedural scenes built into the tool x 2 pinned presets at "
-                     "1920x1080) at 1 thread and at all threads, checks every frame against the "
-                     "expected hashes, and prints a single-thread and a multi-thread score "
-                     "(docs/bench-score.md). Exit status: 0 valid, 4 INVALID (a hash mismatch), "
-                     "1 error.",
-                 "ssao bench");
+    CLI::App app(
+        "Renders the fixed workload " + std::string(workload::kStandardVersion) +
+            " (2 procedural scenes built into the tool, no file read, x 2 pinned "
+            "presets at 1920x1080) at 1 thread and at all threads, checks every frame against the "
+            "expected hashes, and prints a single-thread and a multi-thread score "
+            "(docs/bench-score.md). Exit status: 0 valid, 4 INVALID (a hash mismatch), "
+            "1 error.",
+        "ssao bench");
     options::configure(app);
     options::add_threads_option(app, o.threads, "threads of the multi-thread run",
                                 "all " + std::to_string(hardware_threads()) + " logical cores");
@@ -518,16 +518,18 @@ bool parse(int argc, char** argv, BenchOptions& o) {
     app.add_flag("--json", o.json, "print the full record as one JSON object on stdout");
     app.add_flag("--extended", o.extended,
                  "also run the extended workload " + std::string(workload::kExtendedVersion) +
-                     " on the shared meshes");
-    app.add_option(
-           "--meshes", o.meshes,
-           "the shared meshes folder (default: $SSAO_SHARED_DIR/meshes, else " SSAO_SHARED_DIR
-           "/meshes)")
+                     " on the five shared meshes (not part of the tool: --meshes DIR, or "
+                     "$SSAO_SHARED_DIR/meshes)");
+    app.add_option("--meshes", o.meshes,
+                   "the shared meshes folder; implies --extended (default: "
+                   "$SSAO_SHARED_DIR/meshes)")
         ->type_name("DIR");
     app.add_flag("--print-hashes", o.print_hashes,
                  "render each item once and print the expected-hash table to paste into "
                  "tool/include/ssao/tool/bench_workload.h (only when the workload changes)");
-    return options::parse(app, argc, argv);
+    if (!options::parse(app, argc, argv)) return false;
+    if (!o.meshes.empty()) o.extended = true;
+    return true;
 }
 
 } // namespace

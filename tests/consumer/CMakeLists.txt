@@ -43,3 +43,8 @@ add_test(NAME consumer.api
 add_test(NAME consumer.default_scene
          COMMAND ${SSAO_EXECUTABLE} render ${SSAO_DATA_DIR}/default.scene --width 64 --height 36
                  --samples 4 --out ${CMAKE_CURRENT_BINARY_DIR}/default)
+# The installed `ssao bench` runs its standard workload with nothing but what the package installs:
+# its scenes are built into the tool (no source tree, no shared meshes).
+add_test(NAME consumer.bench COMMAND ${SSAO_EXECUTABLE} bench --quick
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(consumer.bench PROPERTIES ENVIRONMENT "SSAO_SHARED_DIR=")

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "json_values.h"
 #include "ssao/ao/pipeline.h"
+#include "ssao/ao/view_space.h"
 #include "ssao/core/parallel.h"
 #include "ssao/options/ao_options.h"
 #include "ssao/options/cli.h"
@@ -52,8 +53,8 @@ FloatPlane shade(const Frame& f, const Projection& p) {
             if (!(d < 1.0f)) continue;
             const float ndc_x = (float(x) + 0.5f) / float(w) * 2.0f - 1.0f;
             const float ndc_y = (float(y) + 0.5f) / float(h) * 2.0f - 1.0f;
-            const float inv_w = 1.0f / ((d * 2.0f - 1.0f) * p.inv_p32 + p.p22_over_p32);
-            const float px = ndc_x * p.inv_p00 * inv_w, py = ndc_y * p.inv_p11 * inv_w, pz = -inv_w;
+            const float dist = eye_distance(p, d);
+            const float px = ndc_x * p.inv_p00 * dist, py = ndc_y * p.inv_p11 * dist, pz = -dist;
             const float len = std::sqrt(px * px + py * py + pz * pz);
             const float nx = g.nx.at(x, y), ny = g.ny.at(x, y), nz = g.nz.at(x, y);
             const float facing = std::fabs(nx * px + ny * py + nz * pz) / len;

@@ -11,6 +11,14 @@ target_compile_definitions(ssao_tests PRIVATE
   SSAO_SHARED_DIR="${SSAO_SHARED_DIR}"
   SSAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SSAO_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+# The tools' command lines are tested on every tool (test_tool_options.cpp).
+target_link_libraries(ssao_tests PRIVATE ssao_options)
+target_compile_definitions(ssao_tests PRIVATE SSAO_GOLDEN_PATH="$<TARGET_FILE:ssao_golden>")
+add_dependencies(ssao_tests ssao_golden)
+if(TARGET ssao_gl)
+  target_compile_definitions(ssao_tests PRIVATE SSAO_GL_PATH="$<TARGET_FILE:ssao_gl>")
+  add_dependencies(ssao_tests ssao_gl)
+endif()
 catch_discover_tests(ssao_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 if(TARGET ssao_reference)
   target_link_libraries(ssao_tests PRIVATE ssao_reference)

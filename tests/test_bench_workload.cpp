@@ -11,6 +11,7 @@
 
 #include "ssao/core/parallel.h"
 #include "ssao/tool/bench_workload.h"
+#include "test_support.h"
 
 using namespace ssao;
 
@@ -140,4 +141,22 @@ TEST_CASE("bench workload: the expected hashes are current", "[bench]") {
         for (const std::string& line : p) UNSCOPED_INFO(line);
         CHECK(p.empty());
     }
+}
+
+// The extended workload (`ssao bench --extended`, `--meshes DIR`): the shared meshes it was made
+// with, one heavy item each, and a hash table entry per item.
+TEST_CASE("bench workload: the extended workload loads the shared meshes it was made with",
+          "[bench]") {
+    const workload::Workload w = workload::extended_workload(test::shared_dir() / "meshes", 64, 36);
+    REQUIRE(w.items.size() == 5);
+    CHECK(workload::check_scene_files(w).empty());
+    const workload::Workload full = workload::extended_workload(test::shared_dir() / "meshes");
+    REQUIRE(full.expected.size() == full.items.size());
+    for (size_t i = 0; i < w.items.size(); ++i) {
+        INFO(w.items[i].name);
+        CHECK(w.items[i].preset == workload::Preset::heavy);
+        CHECK(workload::find_expected(full, w.items[i].name) != nullptr);
+    }
+    CHECK_THROWS_WITH(workload::extended_workload(test::output_dir() / "no-meshes"),
+                      Catch::Contains("is missing"));
 }

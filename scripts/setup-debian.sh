@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libglm-dev libopenmesh-dev libopenimageio-dev openimageio-tools catch2 libtbb-dev
+  libcli11-dev nlohmann-json3-dev
   libembree-dev
   clang libclang-rt-14-dev clang-format
   libegl-dev libgl1-mesa-dri libegl-mesa0 libepoxy-dev

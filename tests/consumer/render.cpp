@@ -37,16 +37,17 @@ int main(int argc, char** argv) {
         scene.camera.width = 128;
         scene.camera.height = 72;
         ssao::SsaoParams p; // every field, the values of ball_args in CMakeLists.txt
-        p.samples = 16;
-        p.radius = 0.3f;
-        p.bias = 0.02f;
-        p.falloff_power = 1;
-        p.noise_size = 4;
-        p.seed = 1;
-        p.hemisphere = true;
-        p.blur = ssao::BlurMode::box;
-        p.blur_size = 4;
-        p.blur_depth_tolerance = 0.05f;
+        p.method = ssao::AoMethod::seed;
+        p.sampling.samples = 16;
+        p.occlusion.radius = 0.3f;
+        p.occlusion.bias = 0.02f;
+        p.occlusion.falloff_power = 1;
+        p.sampling.noise_size = 4;
+        p.sampling.seed = 1;
+        p.sampling.hemisphere = true;
+        p.blur.mode = ssao::BlurMode::box;
+        p.blur.size = 4;
+        p.blur.depth_tolerance = 0.05f;
 
         const ssao::Frame fast =
             ssao::render_frame(scene.mesh, scene.camera, p, ssao::SimdPath::automatic, 4);

@@ -23,4 +23,6 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 heavy=$({ "$build/tests/ssao_tests" --list-test-names-only "[heavy]" || true; } | sed -e '/^$/d' \
   -e 's/[][\\.^$*+?(){}|]/\\&/g' -e 's/^/^/' -e 's/$/$/' | paste -sd'|' -)
 echo "sanitizer run skips [heavy]: ${heavy:-(none)}"
-ctest --test-dir "$build/tests" --output-on-failure -j"$jobs" ${heavy:+-E "$heavy"}
+# The golden suite's ctests (golden.*, tool.*; tests/golden/) are the determinism matrix's, not
+# this stage's: the Catch2 suite alone runs here.
+ctest --test-dir "$build/tests" --output-on-failure -j"$jobs" -E "^(golden|tool)\.${heavy:+|$heavy}"

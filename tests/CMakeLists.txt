@@ -10,14 +10,26 @@ set_source_files_properties(det_math_lanes_sse41.cpp PROPERTIES COMPILE_OPTIONS 
 set_source_files_properties(det_math_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
 set_source_files_properties(det_math_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 target_include_directories(ssao_tests PRIVATE ${PROJECT_SOURCE_DIR}/ssao/src)
-target_link_libraries(ssao_tests PRIVATE ssao::ssao ssao::raster ssao::scenes Catch2::Catch2
+target_link_libraries(ssao_tests PRIVATE ssao::ssao ssao::raster ssao::scenes ssao_io Catch2::Catch2
                                          ssao_build_flags)
 get_filename_component(SSAO_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(ssao_tests PRIVATE
   SSAO_SHARED_DIR="${SSAO_SHARED_DIR}"
   SSAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SSAO_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+# The tools' command lines are tested on every tool (test_tool_options.cpp).
+target_link_libraries(ssao_tests PRIVATE ssao_options)
+target_compile_definitions(ssao_tests PRIVATE SSAO_GOLDEN_PATH="$<TARGET_FILE:ssao_golden>")
+add_dependencies(ssao_tests ssao_golden)
+if(TARGET ssao_gl)
+  target_compile_definitions(ssao_tests PRIVATE SSAO_GL_PATH="$<TARGET_FILE:ssao_gl>")
+  add_dependencies(ssao_tests ssao_gl)
+endif()
 catch_discover_tests(ssao_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 if(TARGET ssao_reference)
   target_link_libraries(ssao_tests PRIVATE ssao_reference)
 endif()
+
+# The project's own golden tests (tests/golden/README.md): ssao_golden and the golden.* and tool.*
+# ctests.
+add_subdirectory(golden)

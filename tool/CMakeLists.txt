@@ -1,17 +1,21 @@
 # The command-line tool `ssao`: subcommands on top of the three libraries. Image files are written
 # here, at the edge, through OpenImageIO.
-add_library(ssao_io STATIC image_io.cpp cli_args.cpp check_command.cpp)
-target_include_directories(ssao_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(options)
+
+# ssao_io: the tool's reusable pieces (include/ssao/tool/): image files, golden comparisons and
+# `render --check`, and the bench workload; linked by ssao, ssao_gl, ssao_golden and the tests.
+add_library(ssao_io STATIC image_io.cpp check_command.cpp)
+target_include_directories(ssao_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ssao_io PUBLIC ssao::ssao PkgConfig::OIIO PRIVATE ssao_build_flags)
 
 add_executable(ssao_cli main.cpp render_command.cpp bench_command.cpp)
 set_target_properties(ssao_cli PROPERTIES OUTPUT_NAME ssao)
-target_link_libraries(ssao_cli PRIVATE ssao_io ssao::ssao ssao_build_flags)
+target_link_libraries(ssao_cli PRIVATE ssao_io ssao_options ssao::ssao nlohmann_json::nlohmann_json
+                               ssao_build_flags)
 install(TARGETS ssao_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `ssao bench` reports how it was built (docs/bench-score.md): compiler, build type, and the flags
 # every project source gets (global + build type + ssao_build_flags).
-get_filename_component(SSAO_BENCH_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 get_target_property(_ssao_bench_det ssao_build_flags INTERFACE_COMPILE_OPTIONS)
 list(JOIN _ssao_bench_det " " _ssao_bench_det)
 set(_ssao_bench_flags "${CMAKE_CXX_FLAGS}")
@@ -26,12 +30,4 @@ set_property(SOURCE bench_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   SSAO_BENCH_COMPILER_ID="${CMAKE_CXX_COMPILER_ID}"
   SSAO_BENCH_COMPILER_VERSION="${CMAKE_CXX_COMPILER_VERSION}"
   SSAO_BENCH_BUILD_TYPE="$<CONFIG>"
-  SSAO_BENCH_CXX_FLAGS="${_ssao_bench_flags}"
-  SSAO_SHARED_DIR="${SSAO_BENCH_SHARED_DIR}")
-
-# The golden suite (tests/golden/): it links ssao_io and tests this tool's --check. This folder is
-# added before the top level enables testing, so it enables testing itself (else ctest skips it).
-if(SSAO_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/golden ${CMAKE_CURRENT_BINARY_DIR}/golden)
-endif()
+  SSAO_BENCH_CXX_FLAGS="${_ssao_bench_flags}")

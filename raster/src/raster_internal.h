@@ -1,7 +1,7 @@
-// Data shared by the rasterizer's front end (rasterizer.cpp) and its per-instruction-set band
-// kernels (band_kernel.h, compiled once per ISA). Plain structs only: the kernel translation units
-// are built with their own -m flags, so nothing here may define an inline function that the linker
-// could merge across them.
+// Data shared by the rasterizer's front end and its per-instruction-set tile kernels
+// (band_kernel.inl, compiled once per ISA). Plain structs and constants only: the kernel
+// translation units are built with their own -m flags, so nothing here may define an inline
+// function that the linker could merge across them.
 #pragma once
 
 #include <cstddef>
@@ -15,6 +15,9 @@ constexpr uint32_t kNoRecord = 0xffffffffu;
 // Triangles whose snapped vertices span at most this many pixels in x and in y may take the small-
 // triangle path: their edge functions over a 64-pixel window stay below 2^30, exact in int32.
 constexpr int kSmallExtent = 64;
+// The most rows a tile may have: the kernel computes the span bounds of all of a triangle's rows in
+// a tile at once, into arrays of this size.
+constexpr int kMaxRows = 16;
 
 // What scan conversion needs of a triangle (88 bytes): snapped counter-clockwise vertices, the fill
 // rule, the pixel bounding box and the depth plane. Window depth is a plane through the unsnapped
@@ -24,7 +27,7 @@ struct ScanTri {
     int32_t x[3], y[3];         // window position in 1/256 pixel (|v| < 2^25 inside the guard band)
     int32_t bx0, bx1, by0, by1; // pixel bounding box, inclusive, clamped to the viewport
     uint32_t bias;              // bit i: edge i (opposite vertex i) is not top-left, so exclusive
-    uint32_t small;             // 1: vertex extent at most kSmallExtent pixels (band_kernel.h)
+    uint32_t small;             // 1: vertex extent at most kSmallExtent pixels (band_scan.inl)
     double z0, x0, y0, dzdx, dzdy;
 };
 
@@ -64,8 +67,12 @@ struct BandJob {
     float *nx, *ny, *nz;
 };
 
+// The tile kernel per instruction set (band_sse41.cpp, band_avx2.cpp, band_avx512.cpp).
 void band_sse41(const BandJob& job);
 void band_avx2(const BandJob& job);
 void band_avx512(const BandJob& job);
+// count_coverage's tile: adds 1 to count[y * stride + x] for each triangle covering pixel (x, y)
+// of the tile in front of the far plane (the same spans as band_*, no depth test).
+void count_band_sse41(const BandJob& job, uint32_t* count, size_t stride);
 
 } // namespace ssao::raster_detail

@@ -5,7 +5,7 @@
 // set-up and binning in fixed chunks of triangles (each chunk bins its own triangles to tiles, in
 // submission order), then one task per tile that clears it, scan-converts its triangles chunk by
 // chunk into depth and a visibility buffer, and resolves the visible triangles' normals while the
-// tile is still in cache. The tile kernel exists once per instruction set (band_kernel.h), chosen
+// tile is still in cache. The tile kernel exists once per instruction set (band_kernel.inl), chosen
 // at run time; all give the same bits.
 //
 // Determinism: every value a pixel receives is a function of one triangle's set-up and the pixel's
@@ -36,7 +36,7 @@
 
 #include <glm/glm.hpp>
 
-#include "band_kernel.h"
+#include "raster_internal.h"
 #include "ssao/core/parallel.h"
 
 namespace ssao {
@@ -642,220 +642,6 @@ void merge_chunks(const FrameInputs& in, Frame& f, RasterStats& st) {
     }
 }
 
-// The SSE4.1 kernels (the baseline: every x86-64 this project supports has SSE4.1).
-struct Sse41 {
-    // Span bounds of rows [0, nrows) (see EdgeRows), two rows per operation; lo > hi marks an
-    // empty row. Writes whole pairs of rows (the arrays hold kMaxRows).
-    static void row_spans(const EdgeRows& er, int nrows, double width, int32_t* lo, int32_t* hi) {
-        const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), w = _mm_set1_pd(width);
-        const __m128d lo_max = _mm_set1_pd(width + 1.0), hi_min = _mm_set1_pd(-1.0);
-        for (int k = 0; k < nrows; k += 2) {
-            const __m128d kk = _mm_add_pd(_mm_set1_pd(double(k)), _mm_setr_pd(0.0, 1.0));
-            __m128d l = zero, h = w;
-            for (int i = 0; i < 4; ++i) {
-                const __m128d d = _mm_set1_pd(er.d[i]);
-                const __m128d ek =
-                    _mm_add_pd(_mm_set1_pd(er.e[i]), _mm_mul_pd(kk, _mm_set1_pd(er.b[i])));
-                __m128d q = _mm_floor_pd(_mm_div_pd(ek, d));
-                const __m128d r = _mm_sub_pd(ek, _mm_mul_pd(q, d));
-                q = _mm_sub_pd(q, _mm_and_pd(_mm_cmplt_pd(r, zero), one));
-                q = _mm_add_pd(q, _mm_and_pd(_mm_cmpge_pd(r, d), one));
-                if (i < 2)
-                    l = _mm_max_pd(l, _mm_sub_pd(zero, q));
-                else
-                    h = _mm_min_pd(h, q);
-            }
-            l = _mm_min_pd(l, lo_max);
-            h = _mm_max_pd(h, hi_min);
-            _mm_storel_epi64(reinterpret_cast<__m128i*>(lo + k), _mm_cvtpd_epi32(l));
-            _mm_storel_epi64(reinterpret_cast<__m128i*>(hi + k), _mm_cvtpd_epi32(h));
-        }
-    }
-
-    // row_depth for rows y0 + [0, nrows), two at a time (same operations per lane).
-    static void row_depths(const ScanTri& t, int y0, int nrows, double* z_row) {
-        const __m128d z0 = _mm_set1_pd(t.z0), dzdy = _mm_set1_pd(t.dzdy), ty0 = _mm_set1_pd(t.y0);
-        for (int k = 0; k < nrows; k += 2) {
-            const __m128d yc = _mm_add_pd(_mm_set1_pd(double(y0 + k)), _mm_setr_pd(0.5, 1.5));
-            _mm_store_pd(z_row + k, _mm_add_pd(z0, _mm_mul_pd(dzdy, _mm_sub_pd(yc, ty0))));
-        }
-    }
-
-    // A triangle's constants for its spans.
-    struct Tri {
-        __m128d dzdx, x0;
-        __m128i rec;
-        Tri(const ScanTri& t, uint32_t record)
-            : dzdx(_mm_set1_pd(t.dzdx)), x0(_mm_set1_pd(t.x0)), rec(_mm_set1_epi32(int(record))) {}
-    };
-
-    // Depth test LESS over pixels [xa, xb] of one row, the first of equal depths winning, in
-    // aligned blocks of four with the span as a lane mask: z in double from the pixel's absolute
-    // coordinate, rounded to float once, as window_depth computes it.
-    static void depth_span(const Tri& c, double z_row, int xa, int xb, float* depth,
-                           uint32_t* records) {
-        const __m128d zr = _mm_set1_pd(z_row), four = _mm_set1_pd(4.0);
-        const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-        const __m128i lo = _mm_set1_epi32(xa - 1), hi = _mm_set1_epi32(xb + 1);
-        int x = xa & ~3;
-        const __m128d fx = _mm_set1_pd(double(x));
-        // Pixel centres x + 0.5, exact in double.
-        __m128d xl = _mm_add_pd(fx, _mm_setr_pd(0.5, 1.5)),
-                xh = _mm_add_pd(fx, _mm_setr_pd(2.5, 3.5));
-        __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 1, 2, 3));
-        for (; x <= xb; x += 4) {
-            const __m128d zl = _mm_add_pd(zr, _mm_mul_pd(c.dzdx, _mm_sub_pd(xl, c.x0)));
-            const __m128d zh = _mm_add_pd(zr, _mm_mul_pd(c.dzdx, _mm_sub_pd(xh, c.x0)));
-            // Operand order matters: max/min return the second operand on ties, so -0.0 becomes
-            // +0.0 exactly as in window_depth.
-            __m128 z = _mm_movelh_ps(_mm_cvtpd_ps(zl), _mm_cvtpd_ps(zh));
-            z = _mm_min_ps(_mm_max_ps(z, zero), one);
-            const __m128 d = _mm_load_ps(depth + x);
-            const __m128i in = _mm_and_si128(_mm_cmpgt_epi32(xi, lo), _mm_cmplt_epi32(xi, hi));
-            const __m128 pass = _mm_and_ps(_mm_cmplt_ps(z, d), _mm_castsi128_ps(in));
-            _mm_store_ps(depth + x, _mm_blendv_ps(d, z, pass));
-            __m128i* rp = reinterpret_cast<__m128i*>(records + x);
-            _mm_store_si128(rp, _mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(_mm_load_si128(rp)),
-                                                               _mm_castsi128_ps(c.rec), pass)));
-            xl = _mm_add_pd(xl, four);
-            xh = _mm_add_pd(xh, four);
-            xi = _mm_add_epi32(xi, _mm_set1_epi32(4));
-        }
-    }
-
-    static constexpr int kBlock = 4, kWindow = 16;
-
-    // The small-triangle path (see SmallEdges): up to four blocks of four pixels starting at wx,
-    // rows y0..y1, columns x0..x1.
-    static void small_pair(const ScanTri& t, const Tri& c, const SmallEdges& se, int wx, int x0,
-                           int x1, int y0, int y1, float* depth, uint32_t* records, size_t stride) {
-        const int nb = (x1 - wx) / 4 + 1;
-        const __m128i iota = _mm_setr_epi32(0, 1, 2, 3);
-        __m128i e[3], b[3], step[3];
-        for (int i = 0; i < 3; ++i) {
-            e[i] = _mm_add_epi32(_mm_set1_epi32(se.e[i]),
-                                 _mm_mullo_epi32(iota, _mm_set1_epi32(se.a[i])));
-            step[i] = _mm_set1_epi32(4 * se.a[i]);
-            b[i] = _mm_set1_epi32(se.b[i]);
-        }
-        // Per block: the columns inside [x0, x1], and the x part of the depth plane,
-        // dzdx ((x + 0.5) - x0), which is the same on every row.
-        __m128i in[4];
-        __m128d dz[4][2];
-        const __m128i lo = _mm_set1_epi32(x0 - 1), hi = _mm_set1_epi32(x1 + 1);
-        const __m128d xl = _mm_add_pd(_mm_set1_pd(double(wx)), _mm_setr_pd(0.5, 1.5));
-        for (int k = 0; k < nb; ++k) {
-            const __m128i col = _mm_add_epi32(_mm_set1_epi32(wx + 4 * k), iota);
-            in[k] = _mm_and_si128(_mm_cmpgt_epi32(col, lo), _mm_cmplt_epi32(col, hi));
-            for (int h = 0; h < 2; ++h)
-                dz[k][h] = _mm_mul_pd(
-                    c.dzdx, _mm_sub_pd(_mm_add_pd(xl, _mm_set1_pd(4.0 * k + 2.0 * h)), c.x0));
-        }
-        const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-        const __m128i neg = _mm_set1_epi32(-1);
-        float* d = depth + size_t(y0) * stride + wx;
-        uint32_t* r = records + size_t(y0) * stride + wx;
-        for (int y = y0; y <= y1; ++y, d += stride, r += stride) {
-            const __m128d zr = _mm_set1_pd(row_depth(t, y));
-            __m128i ek[3] = {e[0], e[1], e[2]};
-            for (int k = 0; k < nb; ++k) {
-                const __m128i cover = _mm_and_si128(
-                    _mm_and_si128(in[k], _mm_cmpgt_epi32(ek[0], neg)),
-                    _mm_and_si128(_mm_cmpgt_epi32(ek[1], neg), _mm_cmpgt_epi32(ek[2], neg)));
-                __m128 z = _mm_movelh_ps(_mm_cvtpd_ps(_mm_add_pd(zr, dz[k][0])),
-                                         _mm_cvtpd_ps(_mm_add_pd(zr, dz[k][1])));
-                z = _mm_min_ps(_mm_max_ps(z, zero), one); // as window_depth (-0.0 -> +0.0)
-                float* dp = d + 4 * k;
-                __m128i* rq = reinterpret_cast<__m128i*>(r + 4 * k);
-                const __m128 dv = _mm_load_ps(dp);
-                const __m128 pass = _mm_and_ps(_mm_cmplt_ps(z, dv), _mm_castsi128_ps(cover));
-                _mm_store_ps(dp, _mm_blendv_ps(dv, z, pass));
-                _mm_store_si128(rq,
-                                _mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(_mm_load_si128(rq)),
-                                                               _mm_castsi128_ps(c.rec), pass)));
-                for (int i = 0; i < 3; ++i) ek[i] = _mm_add_epi32(ek[i], step[i]);
-            }
-            for (int i = 0; i < 3; ++i) e[i] = _mm_add_epi32(e[i], b[i]);
-        }
-    }
-
-    // Lanes `mask` of a block one at a time, each from its own record (a normal that cancels to
-    // zero): rare.
-    static __attribute__((noinline)) void patch(__m128* out, const BandJob& j, const uint32_t* prim,
-                                                int x, int y, int mask) {
-        alignas(16) float a[3][4];
-        for (int c = 0; c < 3; ++c) _mm_store_ps(a[c], out[c]);
-        for (int l = 0; l < 4; ++l)
-            if (mask >> l & 1)
-                resolve_normal(plane_of(j, prim[x + l]), x + l, y, a[0][l], a[1][l], a[2][l]);
-        for (int c = 0; c < 3; ++c) out[c] = _mm_load_ps(a[c]);
-    }
-
-    // Records -> normals and input triangles over pixels [xs, xe) of row y, four at a time. A
-    // block's runs of equal records are found at once (a record differs from its left
-    // neighbour); each run's plane is evaluated on all lanes and blended in where the run is, and
-    // the block is normalized once (the same operations per lane as resolve_normal).
-    static void resolve_row(const BandJob& j, int y, int xs, int xe) {
-        const size_t o = size_t(y) * j.stride;
-        float *nx = j.nx + o, *ny = j.ny + o, *nz = j.nz + o;
-        uint32_t* prim = j.prim + o;
-        const float fy = float(y) + 0.5f;
-        const __m128i none = _mm_set1_epi32(-1), bit = _mm_setr_epi32(1, 2, 4, 8);
-        const __m128 tiny = _mm_set1_ps(1e-30f), inf = _mm_set1_ps(INFINITY),
-                     one = _mm_set1_ps(1.0f);
-        __m128 xc =
-            _mm_add_ps(_mm_setr_ps(float(xs), float(xs) + 1.0f, float(xs) + 2.0f, float(xs) + 3.0f),
-                       _mm_set1_ps(0.5f));
-        for (int x = xs; x < xe; x += 4, xc = _mm_add_ps(xc, _mm_set1_ps(4.0f))) {
-            const __m128i r = _mm_load_si128(reinterpret_cast<const __m128i*>(prim + x));
-            const __m128i bg = _mm_cmpeq_epi32(r, none);
-            const int fg = ~_mm_movemask_ps(_mm_castsi128_ps(bg)) & 0xf;
-            __m128 out[3] = {_mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps()};
-            if (fg) {
-                // Run starts: lane 0 and every lane whose record differs from its left neighbour.
-                const __m128i shifted = _mm_shuffle_epi32(r, _MM_SHUFFLE(2, 1, 0, 3));
-                const unsigned starts =
-                    (~unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(r, shifted)))) &
-                     0xfu) |
-                    1u;
-                __m128 n[3] = {out[0], out[1], out[2]};
-                __m128 op = _mm_castsi128_ps(r);
-                for (unsigned todo = starts & unsigned(fg); todo; todo &= todo - 1) {
-                    const unsigned l = unsigned(__builtin_ctz(todo));
-                    const unsigned after = starts & ~((2u << l) - 1u); // later starts
-                    const unsigned bits = (after ? after & -after : 0x10u) - (1u << l);
-                    const __m128 m = _mm_castsi128_ps(
-                        _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(int(bits)), bit), bit));
-                    const NormalPlane& p = plane_of(j, prim[x + int(l)]);
-                    const __m128 dx = _mm_sub_ps(xc, _mm_set1_ps(p.x0));
-                    const __m128 dy = _mm_set1_ps(fy - p.y0);
-                    for (int c = 0; c < 3; ++c)
-                        n[c] = _mm_blendv_ps(
-                            n[c],
-                            _mm_add_ps(_mm_add_ps(_mm_set1_ps(p.q0[c]),
-                                                  _mm_mul_ps(_mm_set1_ps(p.dqdx[c]), dx)),
-                                       _mm_mul_ps(_mm_set1_ps(p.dqdy[c]), dy)),
-                            m);
-                    op = _mm_blendv_ps(op, _mm_castsi128_ps(_mm_set1_epi32(int(p.prim))), m);
-                }
-                const __m128 len2 =
-                    _mm_add_ps(_mm_add_ps(_mm_mul_ps(n[0], n[0]), _mm_mul_ps(n[1], n[1])),
-                               _mm_mul_ps(n[2], n[2]));
-                const __m128 okv = _mm_and_ps(_mm_cmpgt_ps(len2, tiny), _mm_cmplt_ps(len2, inf));
-                const int ok = _mm_movemask_ps(okv) & fg;
-                const __m128 okm = _mm_andnot_ps(_mm_castsi128_ps(bg), okv);
-                const __m128 inv = _mm_div_ps(one, _mm_sqrt_ps(len2));
-                for (int c = 0; c < 3; ++c) out[c] = _mm_and_ps(okm, _mm_mul_ps(n[c], inv));
-                if (ok != fg) patch(out, j, prim, x, y, fg & ~ok);
-                _mm_store_si128(reinterpret_cast<__m128i*>(prim + x), _mm_castps_si128(op));
-            }
-            _mm_store_ps(nx + x, out[0]);
-            _mm_store_ps(ny + x, out[1]);
-            _mm_store_ps(nz + x, out[2]);
-        }
-    }
-};
-
 using BandKernel = void (*)(const BandJob&);
 
 // The widest kernel this CPU (and OS) supports, or the one SSAO_RASTER_ISA names (sse4.1, avx2,
@@ -903,12 +689,6 @@ BandJob band_job(const Frame& f, int tile) {
 }
 
 } // namespace
-
-namespace raster_detail {
-void band_sse41(const BandJob& job) {
-    run_band<Sse41>(job);
-}
-} // namespace raster_detail
 
 GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                   const RasterParams& params, RasterStats* stats) {
@@ -1015,25 +795,8 @@ Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const gl
     merge_chunks(in, f, st);
     Plane<uint32_t> count(params.width, params.height, 0u);
     parallel_chunks(threads, f.s.ntiles, 1, [&](int begin, int end) {
-        for (int tile = begin; tile < end; ++tile) {
-            const BandJob j = band_job(f, tile);
-            for (int c = 0; c < j.nchunks; ++c) {
-                const ChunkBins& cb = j.chunks[c];
-                for (uint32_t k = cb.start[tile]; k < cb.start[tile + 1]; ++k) {
-                    const uint32_t entry = cb.entries[k];
-                    const ScanTri& t = entry < j.ntri ? j.tris[entry] : cb.overflow[entry - j.ntri];
-                    auto rows = [&](int y0, int nrows, int x0, const int32_t* lo, const int32_t* hi,
-                                    const double* z_row) {
-                        for (int k = 0; k < nrows; ++k) {
-                            uint32_t* row = count.row(y0 + k);
-                            for (int x = x0 + lo[k]; x <= x0 + hi[k]; ++x)
-                                row[x] += window_depth(t, z_row[k], x) < 1.0f;
-                        }
-                    };
-                    raster_pair<Sse41>(t, j.tx0, j.ty0, j.tx1, j.ty1, rows);
-                }
-            }
-        }
+        for (int tile = begin; tile < end; ++tile)
+            count_band_sse41(band_job(f, tile), count.data(), count.stride());
     });
     if (stats) *stats = st;
     return count;

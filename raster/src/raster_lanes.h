@@ -1,0 +1,243 @@
+// The lane types of the rasterizer's tile kernel, one `Lanes` struct per instruction set, chosen by
+// the macro its translation unit defines before including band_kernel.inl (SSAO_RASTER_SSE41,
+// SSAO_RASTER_AVX2 or SSAO_RASTER_AVX512). The kernel is written once against these operations.
+//
+// A block is kWidth pixels: float depth, int32 records and edge values fill one register each, and
+// the double-precision depth of a block two registers of kWidth / 2 lanes (`lo` and `hi` half).
+// Only IEEE-exact operations: no FMA, no reciprocal or rsqrt approximations. min and max keep the
+// operand order of the hardware instructions (the second operand on ties and NaN), which the
+// kernel's depth clamp relies on to turn -0.0 into +0.0.
+//
+// Everything here has internal linkage and uses intrinsics only (see raster_internal.h).
+#pragma once
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace ssao::raster_detail {
+namespace {
+
+#if defined(SSAO_RASTER_SSE41)
+struct Lanes {
+    static constexpr int kWidth = 4;
+    using F = __m128;   // float lanes
+    using I = __m128i;  // int32 lanes
+    using D = __m128d;  // double lanes, kWidth / 2
+    using M = __m128;   // mask of float and int32 lanes: all-ones lanes
+    using DM = __m128d; // mask of double lanes
+
+    static D dset1(double v) { return _mm_set1_pd(v); }
+    static D diota() { return _mm_setr_pd(0.0, 1.0); }
+    static D add(D a, D b) { return _mm_add_pd(a, b); }
+    static D sub(D a, D b) { return _mm_sub_pd(a, b); }
+    static D mul(D a, D b) { return _mm_mul_pd(a, b); }
+    static D div(D a, D b) { return _mm_div_pd(a, b); }
+    static D floor(D a) { return _mm_floor_pd(a); }
+    static D min(D a, D b) { return _mm_min_pd(a, b); }
+    static D max(D a, D b) { return _mm_max_pd(a, b); }
+    static DM lt(D a, D b) { return _mm_cmplt_pd(a, b); }
+    static DM ge(D a, D b) { return _mm_cmpge_pd(a, b); }
+    static D dec_where(DM m, D a) { return _mm_sub_pd(a, _mm_and_pd(m, _mm_set1_pd(1.0))); }
+    static D inc_where(DM m, D a) { return _mm_add_pd(a, _mm_and_pd(m, _mm_set1_pd(1.0))); }
+    static void dstore(double* p, D v) { _mm_store_pd(p, v); } // aligned
+    // kWidth / 2 integer-valued lanes to int32 (exact).
+    static void dstore_int(int32_t* p, D v) {
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(p), _mm_cvtpd_epi32(v));
+    }
+    // float(lo) in the low half of the lanes, float(hi) in the high half (each rounded once).
+    static F narrow(D lo, D hi) { return _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)); }
+
+    static F fset1(float v) { return _mm_set1_ps(v); }
+    static F fzero() { return _mm_setzero_ps(); }
+    static F fiota() { return _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f); }
+    static F fload(const float* p) { return _mm_load_ps(p); } // aligned
+    static void fstore(float* p, F v) { _mm_store_ps(p, v); }
+    static F add(F a, F b) { return _mm_add_ps(a, b); }
+    static F sub(F a, F b) { return _mm_sub_ps(a, b); }
+    static F mul(F a, F b) { return _mm_mul_ps(a, b); }
+    static F div(F a, F b) { return _mm_div_ps(a, b); }
+    static F sqrt(F a) { return _mm_sqrt_ps(a); }
+    static F min(F a, F b) { return _mm_min_ps(a, b); }
+    static F max(F a, F b) { return _mm_max_ps(a, b); }
+    static M lt(F a, F b) { return _mm_cmplt_ps(a, b); }
+    static M gt(F a, F b) { return _mm_cmpgt_ps(a, b); }
+    static F select(M m, F a, F b) { return _mm_blendv_ps(b, a, m); } // a where m
+    static F zero_unless(M m, F a) { return _mm_and_ps(m, a); }
+
+    static I iset1(int32_t v) { return _mm_set1_epi32(v); }
+    static I iiota() { return _mm_setr_epi32(0, 1, 2, 3); }
+    static I iload(const uint32_t* p) { return _mm_load_si128(reinterpret_cast<const I*>(p)); }
+    static void istore(uint32_t* p, I v) { _mm_store_si128(reinterpret_cast<I*>(p), v); }
+    static I add(I a, I b) { return _mm_add_epi32(a, b); }
+    static I mullo(I a, I b) { return _mm_mullo_epi32(a, b); }
+    static M eq(I a, I b) { return _mm_castsi128_ps(_mm_cmpeq_epi32(a, b)); }
+    static M gt(I a, I b) { return _mm_castsi128_ps(_mm_cmpgt_epi32(a, b)); }
+    static I select(M m, I a, I b) {
+        return _mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(b), _mm_castsi128_ps(a), m));
+    }
+    // Lane l takes lane l - 1 (lane 0 the last one).
+    static I rotate_up(I a) { return _mm_shuffle_epi32(a, _MM_SHUFFLE(2, 1, 0, 3)); }
+
+    static M mand(M a, M b) { return _mm_and_ps(a, b); }
+    static M mandnot(M a, M b) { return _mm_andnot_ps(a, b); } // ~a & b
+    static unsigned bits(M m) { return unsigned(_mm_movemask_ps(m)); }
+    static M from_bits(unsigned b) {
+        const __m128i bit = _mm_setr_epi32(1, 2, 4, 8);
+        return _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(int(b)), bit), bit));
+    }
+};
+#elif defined(SSAO_RASTER_AVX2)
+struct Lanes {
+    static constexpr int kWidth = 8;
+    using F = __m256;
+    using I = __m256i;
+    using D = __m256d;
+    using M = __m256;
+    using DM = __m256d;
+
+    static D dset1(double v) { return _mm256_set1_pd(v); }
+    static D diota() { return _mm256_setr_pd(0.0, 1.0, 2.0, 3.0); }
+    static D add(D a, D b) { return _mm256_add_pd(a, b); }
+    static D sub(D a, D b) { return _mm256_sub_pd(a, b); }
+    static D mul(D a, D b) { return _mm256_mul_pd(a, b); }
+    static D div(D a, D b) { return _mm256_div_pd(a, b); }
+    static D floor(D a) { return _mm256_floor_pd(a); }
+    static D min(D a, D b) { return _mm256_min_pd(a, b); }
+    static D max(D a, D b) { return _mm256_max_pd(a, b); }
+    static DM lt(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+    static DM ge(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+    static D dec_where(DM m, D a) {
+        return _mm256_sub_pd(a, _mm256_and_pd(m, _mm256_set1_pd(1.0)));
+    }
+    static D inc_where(DM m, D a) {
+        return _mm256_add_pd(a, _mm256_and_pd(m, _mm256_set1_pd(1.0)));
+    }
+    static void dstore(double* p, D v) { _mm256_store_pd(p, v); }
+    static void dstore_int(int32_t* p, D v) {
+        _mm_store_si128(reinterpret_cast<__m128i*>(p), _mm256_cvtpd_epi32(v));
+    }
+    static F narrow(D lo, D hi) {
+        return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(lo)),
+                                    _mm256_cvtpd_ps(hi), 1);
+    }
+
+    static F fset1(float v) { return _mm256_set1_ps(v); }
+    static F fzero() { return _mm256_setzero_ps(); }
+    static F fiota() { return _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f); }
+    static F fload(const float* p) { return _mm256_load_ps(p); }
+    static void fstore(float* p, F v) { _mm256_store_ps(p, v); }
+    static F add(F a, F b) { return _mm256_add_ps(a, b); }
+    static F sub(F a, F b) { return _mm256_sub_ps(a, b); }
+    static F mul(F a, F b) { return _mm256_mul_ps(a, b); }
+    static F div(F a, F b) { return _mm256_div_ps(a, b); }
+    static F sqrt(F a) { return _mm256_sqrt_ps(a); }
+    static F min(F a, F b) { return _mm256_min_ps(a, b); }
+    static F max(F a, F b) { return _mm256_max_ps(a, b); }
+    static M lt(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+    static M gt(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+    static F select(M m, F a, F b) { return _mm256_blendv_ps(b, a, m); }
+    static F zero_unless(M m, F a) { return _mm256_and_ps(m, a); }
+
+    static I iset1(int32_t v) { return _mm256_set1_epi32(v); }
+    static I iiota() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
+    static I iload(const uint32_t* p) { return _mm256_load_si256(reinterpret_cast<const I*>(p)); }
+    static void istore(uint32_t* p, I v) { _mm256_store_si256(reinterpret_cast<I*>(p), v); }
+    static I add(I a, I b) { return _mm256_add_epi32(a, b); }
+    static I mullo(I a, I b) { return _mm256_mullo_epi32(a, b); }
+    static M eq(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpeq_epi32(a, b)); }
+    static M gt(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpgt_epi32(a, b)); }
+    static I select(M m, I a, I b) {
+        return _mm256_castps_si256(
+            _mm256_blendv_ps(_mm256_castsi256_ps(b), _mm256_castsi256_ps(a), m));
+    }
+    static I rotate_up(I a) {
+        return _mm256_permutevar8x32_epi32(a, _mm256_setr_epi32(7, 0, 1, 2, 3, 4, 5, 6));
+    }
+
+    static M mand(M a, M b) { return _mm256_and_ps(a, b); }
+    static M mandnot(M a, M b) { return _mm256_andnot_ps(a, b); }
+    static unsigned bits(M m) { return unsigned(_mm256_movemask_ps(m)); }
+    static M from_bits(unsigned b) {
+        const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+        return _mm256_castsi256_ps(
+            _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int(b)), bit), bit));
+    }
+};
+#elif defined(SSAO_RASTER_AVX512)
+// Masks are mask registers: bits() and from_bits() cost nothing, and a select or a zero_unless
+// folds into the masked form of the instruction before it.
+struct Lanes {
+    static constexpr int kWidth = 16;
+    using F = __m512;
+    using I = __m512i;
+    using D = __m512d;
+    using M = __mmask16;
+    using DM = __mmask8;
+
+    static D dset1(double v) { return _mm512_set1_pd(v); }
+    static D diota() { return _mm512_setr_pd(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0); }
+    static D add(D a, D b) { return _mm512_add_pd(a, b); }
+    static D sub(D a, D b) { return _mm512_sub_pd(a, b); }
+    static D mul(D a, D b) { return _mm512_mul_pd(a, b); }
+    static D div(D a, D b) { return _mm512_div_pd(a, b); }
+    static D floor(D a) { return _mm512_floor_pd(a); }
+    static D min(D a, D b) { return _mm512_min_pd(a, b); }
+    static D max(D a, D b) { return _mm512_max_pd(a, b); }
+    static DM lt(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+    static DM ge(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
+    static D dec_where(DM m, D a) { return _mm512_mask_sub_pd(a, m, a, _mm512_set1_pd(1.0)); }
+    static D inc_where(DM m, D a) { return _mm512_mask_add_pd(a, m, a, _mm512_set1_pd(1.0)); }
+    static void dstore(double* p, D v) { _mm512_store_pd(p, v); }
+    static void dstore_int(int32_t* p, D v) {
+        _mm256_store_si256(reinterpret_cast<__m256i*>(p), _mm512_cvtpd_epi32(v));
+    }
+    static F narrow(D lo, D hi) {
+        return _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtpd_ps(lo)), _mm512_cvtpd_ps(hi),
+                                  1);
+    }
+
+    static F fset1(float v) { return _mm512_set1_ps(v); }
+    static F fzero() { return _mm512_setzero_ps(); }
+    static F fiota() {
+        return _mm512_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f, 8.0f, 9.0f, 10.0f,
+                              11.0f, 12.0f, 13.0f, 14.0f, 15.0f);
+    }
+    static F fload(const float* p) { return _mm512_load_ps(p); }
+    static void fstore(float* p, F v) { _mm512_store_ps(p, v); }
+    static F add(F a, F b) { return _mm512_add_ps(a, b); }
+    static F sub(F a, F b) { return _mm512_sub_ps(a, b); }
+    static F mul(F a, F b) { return _mm512_mul_ps(a, b); }
+    static F div(F a, F b) { return _mm512_div_ps(a, b); }
+    static F sqrt(F a) { return _mm512_sqrt_ps(a); }
+    static F min(F a, F b) { return _mm512_min_ps(a, b); }
+    static F max(F a, F b) { return _mm512_max_ps(a, b); }
+    static M lt(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+    static M gt(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+    static F select(M m, F a, F b) { return _mm512_mask_blend_ps(m, b, a); }
+    static F zero_unless(M m, F a) { return _mm512_maskz_mov_ps(m, a); }
+
+    static I iset1(int32_t v) { return _mm512_set1_epi32(v); }
+    static I iiota() {
+        return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    }
+    static I iload(const uint32_t* p) { return _mm512_load_si512(p); }
+    static void istore(uint32_t* p, I v) { _mm512_store_si512(p, v); }
+    static I add(I a, I b) { return _mm512_add_epi32(a, b); }
+    static I mullo(I a, I b) { return _mm512_mullo_epi32(a, b); }
+    static M eq(I a, I b) { return _mm512_cmpeq_epi32_mask(a, b); }
+    static M gt(I a, I b) { return _mm512_cmpgt_epi32_mask(a, b); }
+    static I select(M m, I a, I b) { return _mm512_mask_blend_epi32(m, b, a); }
+    static I rotate_up(I a) { return _mm512_alignr_epi32(a, a, 15); }
+
+    static M mand(M a, M b) { return M(a & b); }
+    static M mandnot(M a, M b) { return M(~a & b); }
+    static unsigned bits(M m) { return m; }
+    static M from_bits(unsigned b) { return M(b); }
+};
+#else
+#error "define one of SSAO_RASTER_SSE41, SSAO_RASTER_AVX2, SSAO_RASTER_AVX512"
+#endif
+
+} // namespace
+} // namespace ssao::raster_detail

@@ -319,10 +319,10 @@ struct VertexData {
     std::vector<VertexOut> out;
 };
 
-// Everything before scan conversion. Kept in a small pool between calls (see acquire_frame): a
-// frame's ~10 MB of set-up records freshly allocated would be freshly mapped by the kernel, and
-// those page faults cost as much as the set-up itself.
-struct Frame {
+// One frame's state before scan conversion (not the pipeline's ssao::Frame). Kept in a small pool
+// between calls (see FrameLease): a frame's ~10 MB of set-up records freshly allocated would be
+// freshly mapped by the kernel, and those page faults cost as much as the set-up itself.
+struct RasterFrame {
     Setup s;
     uint32_t ntri = 0;
     Slots<ScanTri> tri_slots;        // by input triangle
@@ -338,7 +338,7 @@ struct Frame {
 
 struct FramePool {
     std::mutex lock;
-    std::vector<std::unique_ptr<Frame>> free;
+    std::vector<std::unique_ptr<RasterFrame>> free;
 };
 
 FramePool& frame_pool() {
@@ -350,7 +350,7 @@ FramePool& frame_pool() {
 // destruction. At most kPooledFrames are kept.
 constexpr size_t kPooledFrames = 4;
 struct FrameLease {
-    std::unique_ptr<Frame> f;
+    std::unique_ptr<RasterFrame> f;
     FrameLease() {
         FramePool& p = frame_pool();
         std::lock_guard<std::mutex> guard(p.lock);
@@ -358,7 +358,7 @@ struct FrameLease {
             f = std::move(p.free.back());
             p.free.pop_back();
         }
-        if (!f) f = std::make_unique<Frame>();
+        if (!f) f = std::make_unique<RasterFrame>();
     }
     ~FrameLease() {
         FramePool& p = frame_pool();
@@ -367,12 +367,12 @@ struct FrameLease {
     }
     FrameLease(const FrameLease&) = delete;
     FrameLease& operator=(const FrameLease&) = delete;
-    Frame& operator*() { return *f; }
+    RasterFrame& operator*() { return *f; }
 };
 
 // Sets up triangles [begin, end) and bins them to tiles.
 void setup_chunk(const Setup& s, const Mesh& mesh, const VertexData& vd, size_t begin, size_t end,
-                 Frame& f, ChunkOut& out) {
+                 RasterFrame& f, ChunkOut& out) {
     const bool flat = vd.eye_nrm.empty();
     const size_t nv = mesh.positions.size();
     const uint32_t ntri = f.ntri;
@@ -522,7 +522,7 @@ struct FrameInputs {
 
 // Checks the parameters (throws before anything is written) and sizes the frame's arrays.
 void prepare_frame(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
-                   const RasterParams& params, RasterStats& st, Frame& f, FrameInputs& in) {
+                   const RasterParams& params, RasterStats& st, RasterFrame& f, FrameInputs& in) {
     check_inputs(mesh, params);
     const int W = params.width, H = params.height;
     if (size_t(W) * size_t(H) > (size_t(1) << 28)) {
@@ -572,7 +572,7 @@ void prepare_frame(const Mesh& mesh, const glm::mat4& view, const glm::mat4& pro
 
 // Vertex stage, chunk c: transform, outcodes, and the window position of every vertex that needs
 // no clipping (each vertex is shared by about six triangles).
-void vertex_chunk(const FrameInputs& in, Frame& f, int c) {
+void vertex_chunk(const FrameInputs& in, RasterFrame& f, int c) {
     const Setup& s = f.s;
     const Mesh& mesh = *in.mesh;
     VertexData& vd = f.vd;
@@ -610,14 +610,14 @@ void vertex_chunk(const FrameInputs& in, Frame& f, int c) {
 }
 
 // Triangle set-up and binning, chunk c (needs every vertex chunk).
-void triangle_chunk(const FrameInputs& in, Frame& f, int c) {
+void triangle_chunk(const FrameInputs& in, RasterFrame& f, int c) {
     const size_t tb = size_t(c) * kTriangleChunk;
     setup_chunk(f.s, *in.mesh, f.vd, tb, std::min(in.ntri, tb + kTriangleChunk), f, f.chunks[c]);
 }
 
 // After every triangle chunk: errors found by the chunks (throws), the pieces of clipped
 // triangles, the statistics.
-void merge_chunks(const FrameInputs& in, Frame& f, RasterStats& st) {
+void merge_chunks(const FrameInputs& in, RasterFrame& f, RasterStats& st) {
     const int nchunks = f.nchunks;
     size_t overflow = 0;
     for (int c = 0; c < nchunks; ++c) {
@@ -666,7 +666,7 @@ BandKernel pick_kernel(const char** name) {
     return kernels[level];
 }
 
-BandJob band_job(const Frame& f, int tile) {
+BandJob band_job(const RasterFrame& f, int tile) {
     BandJob j;
     j.width = f.s.width;
     j.height = f.s.height;
@@ -702,7 +702,7 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
     RasterStats st;
     const double t0 = now_ms();
     FrameLease lease;
-    Frame& f = *lease;
+    RasterFrame& f = *lease;
     FrameInputs in;
     prepare_frame(mesh, view, projection, params, st, f, in);
     const int W = params.width, H = params.height, threads = std::max(1, params.threads);
@@ -782,7 +782,7 @@ Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const gl
                                const RasterParams& params, RasterStats* stats) {
     RasterStats st;
     FrameLease lease;
-    Frame& f = *lease;
+    RasterFrame& f = *lease;
     FrameInputs in;
     prepare_frame(mesh, view, projection, params, st, f, in);
     const int threads = std::max(1, params.threads);

@@ -1,12 +1,14 @@
 add_library(ssao_raster
   src/rasterizer.cpp
+  src/setup.cpp
+  src/binning.cpp
   src/band_sse41.cpp
   src/band_avx2.cpp
   src/band_avx512.cpp)
 # The baseline kernels use SSE4.1 (blendv, round); wider kernels are chosen at run time.
 # Only the band_* files may use wider instructions: nothing they define is shared with other files.
-set_source_files_properties(src/rasterizer.cpp src/band_sse41.cpp PROPERTIES COMPILE_OPTIONS
-  "-msse4.1")
+set_source_files_properties(src/rasterizer.cpp src/setup.cpp src/binning.cpp src/band_sse41.cpp
+  PROPERTIES COMPILE_OPTIONS "-msse4.1")
 set_source_files_properties(src/band_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
 set_source_files_properties(src/band_avx512.cpp PROPERTIES COMPILE_OPTIONS
   "-mavx512f;-mavx512vl;-mavx512bw;-mavx512dq")

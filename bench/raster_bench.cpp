@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
                         ++faulted_frames;
                     }
                 }
-            kernel = st.kernel;
+            kernel = to_string(st.path);
             bytes_per_pixel = double(gbuffer_bytes(g[0])) / (double(w) * h);
             const double m1 = bench::median(t[0].wall), m2 = bench::median(t[1].wall);
             const double tris = double(s.mesh.triangle_count());
@@ -150,13 +150,16 @@ int main(int argc, char** argv) {
         }
         sched_setaffinity(0, sizeof all, &all);
     }
-    const char* chosen = std::getenv("SSAO_RASTER_ISA");
-    const std::string keep = chosen ? chosen : "";
     std::printf("\n%s 1920x1080 per kernel (bit-identical), 1 and 2 threads alternating (median of "
                 "%d):\n",
                 names[0].c_str(), frames);
-    for (const char* isa : {"sse4.1", "avx2", "avx512"}) {
-        setenv("SSAO_RASTER_ISA", isa, 1);
+    for (SimdPath path : {SimdPath::sse41, SimdPath::avx2, SimdPath::avx512}) {
+        const char* isa = to_string(path);
+        if (!simd_path_supported(path)) {
+            std::printf("  %s: not supported by this CPU\n", isa);
+            continue;
+        }
+        rp.path = path;
         Timing t[2];
         RasterStats st;
         GBuffer g2[2];
@@ -165,18 +168,10 @@ int main(int argc, char** argv) {
                 rp.threads = 1 + ((k + r) & 1);
                 frame(s, V, P, rp, g2[rp.threads - 1], r >= 0 ? &t[rp.threads - 1] : nullptr, &st);
             }
-        if (std::string(st.kernel) != isa) {
-            std::printf("  %s: not supported by this CPU\n", isa);
-            continue;
-        }
         std::printf("  %-6s: 1 thread %.2f ms (CPU %.2f), 2 threads %.2f ms, speed-up %.2fx\n", isa,
                     bench::median(t[0].wall), bench::median(t[0].cpu), bench::median(t[1].wall),
                     bench::median(t[0].wall) / bench::median(t[1].wall));
     }
-    if (chosen)
-        setenv("SSAO_RASTER_ISA", keep.c_str(), 1);
-    else
-        unsetenv("SSAO_RASTER_ISA");
 
     // Per pixel: depth 4 + normal 3 x 4 + primitive ID 4 bytes (rows padded to 16 elements); the
     // primitive ID plane doubles as the visibility buffer while rasterizing, so nothing else is

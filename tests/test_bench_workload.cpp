@@ -4,8 +4,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <cstdlib>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,24 +26,6 @@ FrameHashes render_item(const workload::Workload& w, const workload::Item& item,
     const workload::BenchScene& s = w.scenes[item.scene];
     return hash_frame(render_frame(s.mesh, s.camera, item.params, path, threads));
 }
-
-// Sets SSAO_RASTER_ISA (the rasterizer's tile kernel, read on every call) for one scope.
-class RasterIsa {
-  public:
-    explicit RasterIsa(const char* isa) {
-        if (const char* v = std::getenv("SSAO_RASTER_ISA")) old_ = v;
-        ::setenv("SSAO_RASTER_ISA", isa, 1);
-    }
-    ~RasterIsa() {
-        if (old_)
-            ::setenv("SSAO_RASTER_ISA", old_->c_str(), 1);
-        else
-            ::unsetenv("SSAO_RASTER_ISA");
-    }
-
-  private:
-    std::optional<std::string> old_;
-};
 
 } // namespace
 
@@ -77,21 +57,13 @@ TEST_CASE("bench workload: the light preset renders the same hashes for 1 and 2 
     const workload::Workload w = workload::standard_workload(240, 136);
     for (const workload::Item& item : w.items) {
         if (item.preset != workload::Preset::light) continue;
-        const FrameHashes ref = [&] {
-            RasterIsa isa("sse4.1");
-            return render_item(w, item, SimdPath::scalar, 1);
-        }();
+        // Each path runs the SSAO kernels and the rasterizer's tile kernel of its ISA (scalar:
+        // the SSE4.1 tile kernel).
+        const FrameHashes ref = render_item(w, item, SimdPath::scalar, 1);
         for (SimdPath path : supported_paths())
             for (int threads : {1, 2}) {
-                INFO(item.name << ", SSAO " << to_string(path) << ", " << threads << " threads");
+                INFO(item.name << ", " << to_string(path) << ", " << threads << " threads");
                 CHECK(render_item(w, item, path, threads) == ref);
-            }
-        // The rasterizer's tile kernels (a request above the CPU's falls back to its widest).
-        for (const char* raster : {"sse4.1", "avx2", "avx512"})
-            for (int threads : {1, 2}) {
-                RasterIsa isa(raster);
-                INFO(item.name << ", raster " << raster << ", " << threads << " threads");
-                CHECK(render_item(w, item, SimdPath::automatic, threads) == ref);
             }
         CHECK(ref.ao != ref.ao_raw); // the blur ran
     }

@@ -328,18 +328,6 @@ std::string compiler_flags() {
     return r;
 }
 
-// The rasterizer's tile kernel (its own CPUID choice, narrowed by $SSAO_RASTER_ISA), as a 16 x 16
-// render of the room scene reports it.
-std::string raster_kernel(const Workload& w) {
-    Camera cam = w.scenes.front().camera;
-    cam.width = cam.height = 16;
-    RasterParams rp;
-    rp.width = rp.height = 16;
-    RasterStats stats;
-    rasterize(w.scenes.front().mesh, view_matrix(cam), projection_matrix(cam), rp, &stats);
-    return stats.kernel ? stats.kernel : "unknown";
-}
-
 std::vector<SimdPath> supported_paths() {
     std::vector<SimdPath> v;
     for (SimdPath p : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
@@ -602,7 +590,8 @@ int bench_command(int argc, char** argv) {
         all.push_back(&r);
     }
     const std::vector<SimdPath> supported = supported_paths();
-    const std::string raster = raster_kernel(results.front().w);
+    // render_frame runs the rasterizer's tile kernel of the same ISA.
+    const std::string raster = to_string(resolve_raster_path(path));
 
     if (o.json) {
         const auto jload = [](const std::vector<double>& v) {

@@ -1,7 +1,8 @@
 // Tile-binned, fixed-point, half-space rasterizer (Pineda 1988) that writes what an OpenGL frame
 // buffer would hold: float window depth and eye-space normals. This file runs a frame: its stages
 // are the vertex stage and triangle set-up (setup.cpp), binning (binning.cpp) and the tile kernel
-// (band_kernel.inl, once per instruction set, chosen at run time; all give the same bits).
+// (band_kernel.inl, once per instruction set, chosen by RasterParams::path; all give the same
+// bits).
 //
 // Pipeline: a vertex stage (transform, outcodes and window positions once per vertex), triangle
 // set-up and binning in fixed chunks of triangles (each chunk bins its own triangles to tiles, in
@@ -18,7 +19,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -135,26 +135,16 @@ void triangle_chunk(const FrameInputs& in, RasterFrame& f, int c) {
 
 using BandKernel = void (*)(const BandJob&);
 
-// The widest kernel this CPU (and OS) supports, or the one SSAO_RASTER_ISA names (sse4.1, avx2,
-// avx512) if the CPU has it: all give the same bits, so the choice is only a matter of speed.
-BandKernel pick_kernel(const char** name) {
-    static const int best = [] {
-        __builtin_cpu_init();
-        if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-            __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq"))
-            return 2;
-        return __builtin_cpu_supports("avx2") ? 1 : 0;
-    }();
-    int level = best;
-    if (const char* isa = std::getenv("SSAO_RASTER_ISA")) {
-        const std::string name(isa);
-        level = name == "sse4.1" ? 0 : name == "avx2" ? 1 : name == "avx512" ? 2 : best;
-        level = std::min(level, best);
+// The tile kernel of a resolved path (resolve_raster_path).
+BandKernel tile_kernel(SimdPath path) {
+    switch (path) {
+    case SimdPath::avx512:
+        return band_avx512;
+    case SimdPath::avx2:
+        return band_avx2;
+    default:
+        return band_sse41;
     }
-    static constexpr BandKernel kernels[3] = {band_sse41, band_avx2, band_avx512};
-    static constexpr const char* names[3] = {"sse4.1", "avx2", "avx512"};
-    if (name) *name = names[level];
-    return kernels[level];
 }
 
 BandJob band_job(const RasterFrame& f, int tile) {
@@ -181,6 +171,11 @@ BandJob band_job(const RasterFrame& f, int tile) {
 
 } // namespace
 
+SimdPath resolve_raster_path(SimdPath requested) {
+    const SimdPath path = resolve_simd_path(requested); // throws when this CPU lacks it
+    return path == SimdPath::scalar ? SimdPath::sse41 : path;
+}
+
 GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                   const RasterParams& params, RasterStats* stats) {
     GBuffer g;
@@ -191,13 +186,14 @@ GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& proj
 void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                const RasterParams& params, GBuffer& g, RasterStats* stats) {
     RasterStats st;
+    st.path = resolve_raster_path(params.path); // before anything is written
+    const BandKernel kernel = tile_kernel(st.path);
     const double t0 = now_ms();
     FrameLease lease;
     RasterFrame& f = *lease;
     FrameInputs in;
     prepare_frame(mesh, view, projection, params, st, f, in);
     const int W = params.width, H = params.height, threads = std::max(1, params.threads);
-    const BandKernel kernel = pick_kernel(&st.kernel);
 
     // One parallel region per frame: a list of tasks (vertex chunks, triangle chunks, one merge,
     // tiles) claimed in order from one counter, each waiting only for what it reads. A thread that
@@ -272,6 +268,8 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
 Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                                const RasterParams& params, RasterStats* stats) {
     RasterStats st;
+    resolve_raster_path(params.path); // the same parameter checks as rasterize
+    st.path = SimdPath::sse41;
     FrameLease lease;
     RasterFrame& f = *lease;
     FrameInputs in;

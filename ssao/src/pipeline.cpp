@@ -34,6 +34,7 @@ void render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& para
     rp.width = camera.width;
     rp.height = camera.height;
     rp.threads = threads;
+    rp.path = f.path; // one ISA for the whole frame (scalar: the rasterizer's SSE4.1 baseline)
     const double t0 = now_ms();
     rasterize(mesh, view, proj, rp, f.gbuffer);
     const double t1 = now_ms();

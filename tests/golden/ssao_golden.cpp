@@ -122,32 +122,16 @@ std::string params_text(const SsaoParams& p) {
 // ---------------------------------------------------------------------------------------------
 // Rendering one case in one cell of the matrix.
 
-// A cell: the thread count, the SSAO kernel path, and the rasterizer's tile kernel (it has its own
-// CPUID dispatch, forced through SSAO_RASTER_ISA; nullptr leaves the environment as it was).
+// A cell: the thread count and the kernel path (render_frame runs the SSAO kernels and the
+// rasterizer's tile kernel of the path's ISA, the SSE4.1 tile kernel for scalar).
 struct Cell {
     int threads;
     SimdPath kernel;
-    const char* raster = nullptr;
     std::string name() const {
         return std::string(to_string(kernel)) + "-t" + std::to_string(threads);
     }
 };
-const Cell kReferenceCell{1, SimdPath::scalar, "sse4.1"};
-
-// The rasterizer reads SSAO_RASTER_ISA on every call; a cell without a choice gets the value the
-// process started with back.
-void select_raster_isa(const char* isa) {
-    static const std::optional<std::string> original = [] {
-        const char* v = std::getenv("SSAO_RASTER_ISA");
-        return v ? std::optional<std::string>(v) : std::nullopt;
-    }();
-    if (isa)
-        ::setenv("SSAO_RASTER_ISA", isa, 1);
-    else if (original)
-        ::setenv("SSAO_RASTER_ISA", original->c_str(), 1);
-    else
-        ::unsetenv("SSAO_RASTER_ISA");
-}
+const Cell kReferenceCell{1, SimdPath::scalar};
 
 // One buffer: float channels, or the primitive ids.
 struct Buffer {
@@ -184,7 +168,6 @@ void render_into(const Scene& scene, const Case& c, const Cell& cell, Render& r,
     if (moved_camera) r.camera.eye = 0.5f * (r.camera.eye + r.camera.target); // a closer view
     r.camera.width = c.width;
     r.camera.height = c.height;
-    select_raster_isa(cell.raster);
     render_frame(scene.mesh, r.camera, c.params, cell.kernel, cell.threads, r.frame, workspace);
     SsaoParams depth_blur = c.params;
     depth_blur.blur = BlurMode::depth;
@@ -513,7 +496,7 @@ void usage() {
         "  (none)            render every case once and compare with tests/golden/expected.txt\n"
         "  --matrix          every case in every cell: threads 1, 2, 3, 8 x kernels scalar,\n"
         "                    sse, avx2, avx512 (those this CPU runs), each SSAO path with the\n"
-        "                    rasterizer's tile kernel of its ISA (SSAO_RASTER_ISA)\n"
+        "                    rasterizer's tile kernel of its ISA\n"
         "  --repeat N        render each case N times in one process; all renders must give\n"
         "                    the same bytes, and the golden hashes\n"
         "  --update          rewrite tests/golden/expected.txt and tests/golden/png/ (use\n"
@@ -619,14 +602,10 @@ std::vector<std::string> shared_views_without_case() {
 std::vector<Cell> matrix_cells() {
     std::vector<Cell> cells;
     std::printf("matrix kernels (ssao path/raster tile kernel):");
-    const std::pair<SimdPath, const char*> kernels[] = {{SimdPath::scalar, "sse4.1"},
-                                                          {SimdPath::sse41, "sse4.1"},
-                                                          {SimdPath::avx2, "avx2"},
-                                                          {SimdPath::avx512, "avx512"}};
-    for (const auto& [k, raster] : kernels)
+    for (SimdPath k : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
         if (simd_path_supported(k)) {
-            std::printf(" %s/%s", to_string(k), raster);
-            for (int t : {1, 2, 3, 8}) cells.push_back({t, k, raster});
+            std::printf(" %s/%s", to_string(k), to_string(resolve_raster_path(k)));
+            for (int t : {1, 2, 3, 8}) cells.push_back({t, k});
         } else {
             std::printf(" (%s: not on this CPU)", to_string(k));
         }
@@ -673,8 +652,7 @@ bool inputs_match(const Case& c, const Entry& e) {
 }
 
 bool is_reference(const Cell& cell) {
-    return cell.threads == kReferenceCell.threads && cell.kernel == kReferenceCell.kernel &&
-           cell.raster && std::strcmp(cell.raster, kReferenceCell.raster) == 0;
+    return cell.threads == kReferenceCell.threads && cell.kernel == kReferenceCell.kernel;
 }
 
 // Checks one case in every cell; returns the number of failures (mismatching buffers, repeats
@@ -696,7 +674,7 @@ int check_case(const Options& o, const Case& c, const Entry& e, const std::vecto
         if (!mismatches.empty()) {
             std::printf("  %s in cell %s (ssao kernel %s, raster %s):\n", c.name.c_str(),
                         cell.name().c_str(), to_string(r.frame.path),
-                        cell.raster ? cell.raster : "auto");
+                        to_string(resolve_raster_path(r.frame.path)));
             // A differing cell is diffed against the reference cell (rendered once, on demand).
             if (!is_reference(cell) && !reference) {
                 reference = render(scene, c, kReferenceCell);

@@ -6,6 +6,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "ssao/core/plane.h"
+#include "ssao/core/simd_path.h"
 #include "ssao/scenes/mesh.h"
 
 namespace ssao {
@@ -25,6 +26,10 @@ struct RasterParams {
     int width = 0, height = 0;
     int threads = 1; // 1 = serial, no pool
     bool cull_backfaces = false;
+    // The tile kernel's instruction set. automatic: the widest this CPU has; scalar and sse41 both
+    // run the SSE4.1 baseline kernel (the rasterizer has no scalar kernel); avx2, avx512. All give
+    // the same bits. A path this CPU lacks throws ssao::Error (resolve_simd_path).
+    SimdPath path = SimdPath::automatic;
 };
 
 struct RasterStats {
@@ -35,10 +40,13 @@ struct RasterStats {
     size_t triangles_rasterized = 0; // after clipping
     double setup_ms = 0, raster_ms = 0, resolve_ms = 0; // raster_ms includes the resolve (fused per
                                                         // tile); resolve_ms stays 0
-    // The tile kernel's instruction set: "sse4.1", "avx2" or "avx512", the widest the CPU has unless
-    // the environment variable SSAO_RASTER_ISA names a narrower one. All give the same bits.
-    const char* kernel = "";
+    // The tile kernel that ran: sse41, avx2 or avx512 (resolve_raster_path of RasterParams::path).
+    SimdPath path = SimdPath::automatic;
 };
+
+// The tile kernel that `requested` runs here: the widest for automatic, sse41 for scalar, else
+// `requested` itself. Throws ssao::Error when this CPU lacks it.
+SimdPath resolve_raster_path(SimdPath requested);
 
 // Renders `mesh` (world space) with view and projection matrices (glm conventions). Depth test
 // LESS, top-left fill rule, pixel centres at (x + 0.5, y + 0.5), vertex
@@ -53,7 +61,8 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
                const RasterParams& params, GBuffer& out, RasterStats* stats = nullptr);
 
 // Test hook: how many triangles cover each pixel centre, ignoring depth (the same set-up, clipping
-// and fill rule as rasterize). A closed mesh must give exactly 1 inside its silhouette.
+// and fill rule as rasterize). A closed mesh must give exactly 1 inside its silhouette. Always
+// counts with the SSE4.1 kernel (params.path is checked, not used).
 Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                                const RasterParams& params, RasterStats* stats = nullptr);
 

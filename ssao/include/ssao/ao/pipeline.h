@@ -19,6 +19,8 @@ struct FrameHashes {
     bool operator!=(const FrameHashes& o) const { return !(*this == o); }
 };
 
+// `path` picks the SSAO kernels and the rasterizer's tile kernel of the same ISA (RasterParams::
+// path), so one frame runs one instruction set.
 Frame render_frame(const Mesh& mesh, const Camera& camera, const SsaoParams& params,
                    SimdPath path = SimdPath::automatic, int threads = 1);
 // The same into an existing frame, reusing its buffers (and the workspace) when the size matches:

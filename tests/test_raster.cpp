@@ -1,11 +1,13 @@
 // The rasterizer: coverage rules, clipping, depth and normal accuracy, thread determinism.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "ssao/core/error.h"
 #include "ssao/raster/rasterizer.h"
 #include "ssao/scenes/camera.h"
 #include "ssao/scenes/scene.h"
@@ -358,6 +360,46 @@ TEST_CASE("raster: buffers are bit-identical for 1, 2, 3, 4 and 8 threads", "[ra
             CHECK(h[1] == ref[1]);
             CHECK(h[2] == ref[2]);
         }
+    }
+}
+
+TEST_CASE("raster: every supported tile kernel path gives the same buffers, others throw",
+          "[raster][shared]") {
+    for (const char* view : {"sponza.view", "ogre.view"}) {
+        const Scene s = load_scene(test::shared_mesh(view));
+        const glm::mat4 V = view_matrix(s.camera), P = projection_matrix(s.camera);
+        uint64_t ref[3] = {};
+        int ran = 0;
+        for (SimdPath path : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512,
+                              SimdPath::automatic})
+            for (int threads : {1, 3}) {
+                INFO(view << ", path " << to_string(path) << ", threads " << threads);
+                RasterParams rp = viewport(s.camera.width, s.camera.height, threads);
+                rp.path = path;
+                if (!simd_path_supported(path)) {
+                    GBuffer g;
+                    CHECK_THROWS_WITH(rasterize(s.mesh, V, P, rp, g),
+                                      Catch::Contains("not supported by this CPU"));
+                    CHECK(g.width() == 0); // nothing was written
+                    CHECK_THROWS_AS(count_coverage(s.mesh, V, P, rp), Error);
+                    continue;
+                }
+                RasterStats st;
+                const GBuffer g = rasterize(s.mesh, V, P, rp, &st);
+                // The kernel that ran: scalar has none of its own and runs the SSE4.1 baseline.
+                const SimdPath expected =
+                    path == SimdPath::scalar ? SimdPath::sse41 : resolve_simd_path(path);
+                CHECK(st.path == expected);
+                CHECK(resolve_raster_path(path) == expected);
+                const FloatPlane* n[3] = {&g.nx, &g.ny, &g.nz};
+                const uint64_t h[3] = {hash_plane(g.depth), hash_planes(n, 3),
+                                       hash_plane(g.prim_id)};
+                if (ran++ == 0) std::copy(h, h + 3, ref);
+                CHECK(h[0] == ref[0]);
+                CHECK(h[1] == ref[1]);
+                CHECK(h[2] == ref[2]);
+            }
+        CHECK(ran >= 6); // scalar, sse41 and automatic at least, two thread counts each
     }
 }
 

@@ -1,5 +1,5 @@
-// One frame's state between the rasterizer's stages, and the stages' entry points: the vertex
-// stage and triangle set-up (setup.cpp), binning (binning.cpp) and the frame orchestration
+// One frame's state between the rasterizer's stages, and the set-up's entry points: the vertex
+// stage and triangle set-up (setup.cpp), binning (binning.h) and the frame orchestration
 // (rasterizer.cpp). Used by those translation units only, all built with the same flags; the tile
 // kernels see nothing of it but the plain records of raster_internal.h.
 #pragma once
@@ -74,15 +74,13 @@ struct TriangleCounts {
     size_t dropped = 0, culled = 0, clipped = 0;
 };
 
-// One chunk of input triangles after set-up: the entries it emitted (see ChunkBins) in submission
-// order, its tiles' entries after binning, and the pieces of its clipped triangles, which do not
-// fit the one-slot-per-input-triangle arrays.
+// One chunk of input triangles after set-up: its tiles' entries (see ChunkBins) and the pieces of
+// its clipped triangles, which do not fit the one-slot-per-input-triangle arrays.
 // Cache-line aligned: chunks are set up by different threads, and neighbours sharing a line (a
 // vector's size, a counter) would bounce it between cores on every triangle.
 struct alignas(64) ChunkOut {
-    std::vector<uint32_t> emitted_entries; // set-up's output, binning's input
-    std::vector<uint32_t> start, entries;  // by tile (ChunkBins)
-    std::vector<uint64_t> pairs;           // (tile << 32) | entry, in submission order
+    std::vector<uint32_t> start, entries;
+    std::vector<uint64_t> pairs; // (tile << 32) | entry, in submission order
     std::vector<ScanTri> overflow;
     std::vector<NormalPlane> overflow_normals;
     TriangleCounts counts;
@@ -138,14 +136,8 @@ void check_inputs(const Mesh& mesh, const RasterParams& params);
 // Vertex stage, chunk c: transform, outcodes, and the window position of every vertex that needs
 // no clipping (each vertex is shared by about six triangles).
 void vertex_chunk(const FrameInputs& in, RasterFrame& f, int c);
-// Triangle set-up, chunk c (needs every vertex chunk): clipping, snapping and attribute planes into
-// the frame's slots and f.chunks[c], whose emitted_entries list what binning is to place.
+// Triangle set-up and binning, chunk c (needs every vertex chunk): clipping, snapping and attribute
+// planes into the frame's slots and f.chunks[c], each triangle binned as it is set up.
 void setup_chunk(const FrameInputs& in, RasterFrame& f, int c);
-
-// binning.cpp. A set-up chunk's emitted entries to the tiles they touch, in submission order.
-void bin_chunk(const Setup& s, const RasterFrame& f, ChunkOut& out);
-// After every triangle chunk: errors found by the chunks (throws), the pieces of clipped
-// triangles, the statistics.
-void merge_chunks(const FrameInputs& in, RasterFrame& f, RasterStats& st);
 
 } // namespace ssao::raster_detail

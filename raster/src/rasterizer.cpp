@@ -1,6 +1,6 @@
 // Tile-binned, fixed-point, half-space rasterizer (Pineda 1988) that writes what an OpenGL frame
 // buffer would hold: float window depth and eye-space normals. This file runs a frame: its stages
-// are the vertex stage and triangle set-up (setup.cpp), binning (binning.cpp) and the tile kernel
+// are the vertex stage and triangle set-up (setup.cpp), binning (binning.h) and the tile kernel
 // (band_kernel.inl, once per instruction set, chosen by RasterParams::path; all give the same
 // bits).
 //
@@ -28,7 +28,7 @@
 
 #include <immintrin.h>
 
-#include "frame.h"
+#include "binning.h"
 #include "ssao/core/error.h"
 #include "ssao/core/parallel.h"
 
@@ -127,12 +127,6 @@ void prepare_frame(const Mesh& mesh, const glm::mat4& view, const glm::mat4& pro
     if (f.chunks.size() < size_t(f.nchunks)) f.chunks.resize(size_t(f.nchunks));
 }
 
-// Triangle set-up and binning, chunk c (needs every vertex chunk).
-void triangle_chunk(const FrameInputs& in, RasterFrame& f, int c) {
-    setup_chunk(in, f, c);
-    bin_chunk(f.s, f, f.chunks[size_t(c)]);
-}
-
 using BandKernel = void (*)(const BandJob&);
 
 // The tile kernel of a resolved path (resolve_raster_path).
@@ -227,7 +221,7 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
                     vertices_done.fetch_add(1, std::memory_order_release);
                 } else if (k < merge_task) {
                     if (!wait_for(vertices_done, nv)) return;
-                    triangle_chunk(in, f, k - nv);
+                    setup_chunk(in, f, k - nv);
                     triangles_done.fetch_add(1, std::memory_order_release);
                 } else if (k == merge_task) {
                     if (!wait_for(triangles_done, nt)) return;
@@ -279,7 +273,7 @@ Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const gl
         for (int c = b; c < e; ++c) vertex_chunk(in, f, c);
     });
     parallel_chunks(threads, in.triangle_chunks, 1, [&](int b, int e) {
-        for (int c = b; c < e; ++c) triangle_chunk(in, f, c);
+        for (int c = b; c < e; ++c) setup_chunk(in, f, c);
     });
     merge_chunks(in, f, st);
     Plane<uint32_t> count(params.width, params.height, 0u);

@@ -11,7 +11,7 @@
 
 #include <smmintrin.h>
 
-#include "frame.h"
+#include "binning.h"
 #include "ssao/core/error.h"
 
 namespace ssao::raster_detail {
@@ -206,8 +206,7 @@ void setup_chunk(const FrameInputs& in, RasterFrame& f, int c) {
     out.bad_index = SIZE_MAX;
     TriangleCounts counts; // kept here during the loop, stored at the end
     size_t emitted = 0;
-    std::vector<uint32_t>& entries = out.emitted_entries; // in submission order
-    entries.clear();
+    begin_bins(s, end - begin, out);
     for (size_t tri = begin; tri < end; ++tri) {
         const uint32_t* idx = &mesh.indices[3 * tri];
         if (idx[0] >= nv || idx[1] >= nv || idx[2] >= nv) {
@@ -269,7 +268,7 @@ void setup_chunk(const FrameInputs& in, RasterFrame& f, int c) {
                 ScanTri t;
                 NormalPlane np;
                 if (assemble(s, pv, nrm, uint32_t(tri), t, np, counts)) {
-                    entries.push_back(ntri + uint32_t(out.overflow.size()));
+                    bin_triangle(s, t, ntri + uint32_t(out.overflow.size()), out);
                     out.overflow.push_back(t);
                     out.overflow_normals.push_back(np);
                 }
@@ -285,12 +284,13 @@ void setup_chunk(const FrameInputs& in, RasterFrame& f, int c) {
                                    flat ? &face_normal : &vd.eye_nrm[idx[1]],
                                    flat ? &face_normal : &vd.eye_nrm[idx[2]]};
         if (assemble(s, pv, nrm, uint32_t(tri), f.tris[tri], f.normals[tri], counts)) {
-            entries.push_back(uint32_t(tri));
+            bin_triangle(s, f.tris[tri], uint32_t(tri), out);
             ++emitted;
         }
     }
     out.counts = counts;
     out.emitted = emitted;
+    finish_bins(s, out);
 }
 
 void check_inputs(const Mesh& mesh, const RasterParams& params) {

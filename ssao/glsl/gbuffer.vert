@@ -1,5 +1,5 @@
 #version 430 core
-// G-buffer pass, vertex stage: ssao::rasterize's vertex stage (raster/src/rasterizer.cpp).
+// G-buffer pass, vertex stage: ssao::rasterize's vertex stage (raster/src/setup.cpp).
 // Inputs: world-space positions and unit normals; u_view = ssao::view_matrix, u_projection =
 // ssao::projection_matrix (column-major, as glm stores them).
 // Every product is spelled out in glm's order of operations and marked precise, so a compiler may

@@ -15,6 +15,15 @@ namespace ssao::glsl {
 
 namespace {
 
+// The GLSL shaders implement the seed method only; another method is refused, never rendered as
+// the seed's.
+void check_method(const SsaoParams& params) {
+    validate(params);
+    if (params.method != AoMethod::seed)
+        throw Error(std::string("GLSL twin: method '") + to_string(params.method) +
+                    "' has no GLSL shader (only seed)");
+}
+
 double now_ms() {
     using namespace std::chrono;
     return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
@@ -217,7 +226,7 @@ struct GlRenderer::State {
     Projection prepare(const Camera& camera, const SsaoParams& params, glm::mat4& view,
                        glm::mat4& projection) {
         validate_camera(camera);
-        validate(params);
+        check_method(params);
         if (!has_mesh) throw Error("GLSL twin: render before set_mesh");
         check_size(camera.width, camera.height);
         view = view_matrix(camera);
@@ -391,7 +400,7 @@ GlTimings GlRenderer::render_timed(const Camera& camera, const SsaoParams& param
 
 FloatPlane GlRenderer::compute_ao(const GBuffer& g, const Projection& p, const SsaoParams& params) {
     State& s = *s_;
-    validate(params);
+    check_method(params);
     Texture depth, normal;
     s.upload_gbuffer(g, depth, normal);
     s.ensure_targets(g.width(), g.height());

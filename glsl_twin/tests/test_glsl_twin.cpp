@@ -148,6 +148,9 @@ TEST_CASE("glsl: bad input is a clear error", "[glsl]") {
     p.sampling.samples = 0;
     CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("samples"));
     p.sampling.samples = 16;
+    p.method = AoMethod::horizon; // no GLSL shader: refused, not rendered as the seed's
+    CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("no GLSL shader"));
+    p.method = AoMethod::seed;
 
     GBuffer g;
     g.depth = FloatPlane(8, 8, 1.0f);

@@ -1,5 +1,7 @@
 #include "ssao/options/cli.h"
 
+#include <cstdio>
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -153,6 +155,28 @@ CLI::Option* add_threads_option(CLI::App& app, int& threads, const std::string& 
 void add_size_options(CLI::App& app, int& width, int& height) {
     add_number(app, "--width", width, kImageSizeBounds, "W", "image width", "the file's");
     add_number(app, "--height", height, kImageSizeBounds, "H", "image height", "the file's");
+}
+
+int run_subcommands(const char* tool, const char* usage, const std::vector<Subcommand>& commands,
+                    int argc, char** argv) {
+    const std::string first = argc < 2 ? "" : argv[1];
+    if (argc < 2 || first == "--help" || first == "-h") {
+        std::fputs(usage, stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    try {
+        for (const Subcommand& c : commands)
+            if (first == c.name) return c.run(argc - 1, argv + 1);
+        std::fprintf(stderr, "%s: unknown command '%s' (try %s --help)\n", tool, first.c_str(),
+                     tool);
+        return 2;
+    } catch (const Error& e) {
+        std::fprintf(stderr, "%s: error: %s\n", tool, e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: internal error: %s\n", tool, e.what());
+        return 3;
+    }
 }
 
 } // namespace ssao::options

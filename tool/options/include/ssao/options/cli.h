@@ -175,4 +175,14 @@ CLI::Option* add_threads_option(CLI::App& app, int& threads, const std::string& 
 // --width W and --height H (1..65536 each); 0 is kept when not given (the file's size).
 void add_size_options(CLI::App& app, int& width, int& height);
 
+// The top level of a tool with subcommands (ssao, ssao_gl): usage on --help (exit 0) or without a
+// command (exit 2); otherwise the subcommand's status with argv[1] as its argv[0], 2 for an
+// unknown command, 1 for an ssao::Error ("TOOL: error: ..."), 3 for any other exception.
+struct Subcommand {
+    const char* name;
+    int (*run)(int argc, char** argv);
+};
+int run_subcommands(const char* tool, const char* usage, const std::vector<Subcommand>& commands,
+                    int argc, char** argv);
+
 } // namespace ssao::options

@@ -30,6 +30,9 @@ TEST_CASE("hard: sliver triangles", "[hard][raster]") { check_case(slivers); }
 TEST_CASE("hard: a million sub-pixel triangles", "[hard][raster]") { check_case(million_subpixel); }
 TEST_CASE("hard: zero-area and repeated-vertex triangles", "[hard][raster]") { check_case(degenerate); }
 TEST_CASE("hard: watertight under 1000 random rotations", "[hard][raster]") { check_case(watertight); }
+TEST_CASE("hard: per-corner normals that disagree", "[hard][raster]") {
+    check_case(corner_normals);
+}
 TEST_CASE("hard: depth reconstruction for far/near 1e2 .. 1e7", "[hard][depth]") {
     check_case(depth_reconstruction);
 }

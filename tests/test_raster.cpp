@@ -342,6 +342,51 @@ TEST_CASE("raster: normals of a sphere match the analytic normals", "[raster]") 
     CHECK(deg < 1.5); // measured 1.12: the tessellation of the level-3 icosphere, not interpolation
 }
 
+TEST_CASE("raster: a flat-shaded OBJ cube gives its faces' normals on every pixel", "[raster]") {
+    // tests/data/flat_cube.obj: 8 positions, 6 face normals; quad f is triangles 2f and 2f + 1.
+    const Mesh cube = load_mesh(std::string(SSAO_SOURCE_DIR) + "/tests/data/flat_cube.obj");
+    const glm::dvec3 face[6] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0},
+                                {0, 1, 0},  {1, 0, 0}, {-1, 0, 0}};
+    Camera cam;
+    cam.eye = {2.5f, 1.8f, 3.2f};
+    cam.target = {0.0f, 0.1f, 0.0f};
+    cam.fovy_deg = 50.0f;
+    cam.near = 0.5f;
+    cam.far = 20.0f;
+    cam.width = 160;
+    cam.height = 120;
+    const glm::mat4 V = view_matrix(cam), P = projection_matrix(cam);
+    const glm::dmat3 R = glm::dmat3(glm::dmat4(V)); // the view's rotation
+    size_t pixels = 0, exact = 0;
+    int faces_seen = 0;
+    double max_error = 0;
+    for (const bool cull : {false, true}) {
+        RasterParams rp = viewport(cam.width, cam.height);
+        rp.cull_backfaces = cull;
+        const GBuffer g = rasterize(cube, V, P, rp);
+        for (int y = 0; y < cam.height; ++y)
+            for (int x = 0; x < cam.width; ++x) {
+                const uint32_t t = g.prim_id.at(x, y);
+                if (t == kNoPrimitive) continue;
+                REQUIRE(t < 12);
+                faces_seen |= 1 << (t / 2);
+                // The view's rotation is orthonormal only to float precision.
+                const glm::dvec3 want = glm::normalize(R * face[t / 2]);
+                const glm::dvec3 got(g.nx.at(x, y), g.ny.at(x, y), g.nz.at(x, y));
+                double e = 0;
+                for (int c = 0; c < 3; ++c) e = std::max(e, std::fabs(got[c] - want[c]));
+                max_error = std::max(max_error, e);
+                exact += got == glm::dvec3(glm::vec3(want));
+                ++pixels;
+            }
+    }
+    std::printf("raster flat cube: %zu pixels, max normal component error %.3g, %zu exact\n",
+                pixels, max_error, exact);
+    CHECK(faces_seen == ((1 << 1) | (1 << 3) | (1 << 4))); // +z, +y, +x: towards the eye
+    CHECK(pixels > 2 * 4000);
+    CHECK(max_error <= 1e-6);
+}
+
 TEST_CASE("raster: buffers are bit-identical for 1, 2, 3, 4 and 8 threads", "[raster][shared]") {
     for (const char* view : {"sponza.view", "teapot.view"}) {
         const Scene s = load_scene(test::shared_mesh(view));

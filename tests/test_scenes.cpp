@@ -8,6 +8,8 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
+#include <sstream>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -110,12 +112,42 @@ bool same_bits(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b)
            std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec3)) == 0;
 }
 
-// load_mesh's positions and faces must be exactly what OpenMesh's read_mesh gives.
-void check_same_as_openmesh(const ssao::Mesh& m, const fs::path& p) {
+// load_mesh's geometry must be exactly what OpenMesh's read_mesh gives, up to the copies of
+// vertices whose corners have different normals: OpenMesh's vertices first, bit for bit and in its
+// order, then the copies, each repeating one OpenMesh vertex and appended in the order of first
+// use; OpenMesh's triangles in its order, each corner at OpenMesh's vertex or at a copy of it.
+// Returns the number of copies.
+size_t check_same_as_openmesh(const ssao::Mesh& m, const fs::path& p) {
     const ssao::Mesh r = ssao::read_mesh_with_openmesh(p);
-    CHECK(m.positions.size() == r.positions.size());
-    CHECK(same_bits(m.positions, r.positions));
-    CHECK(m.indices == r.indices);
+    const size_t n = r.positions.size();
+    REQUIRE(m.positions.size() >= n);
+    CHECK(same_bits(std::vector<glm::vec3>(m.positions.begin(), m.positions.begin() + n),
+                    r.positions));
+    REQUIRE(m.indices.size() == r.indices.size());
+    const uint32_t unset = ~0u;
+    std::vector<uint32_t> copy_of(m.positions.size() - n, unset);
+    size_t next_copy = n, moved = 0, wrong_copy = 0, out_of_order = 0, moved_corner = 0;
+    for (size_t i = 0; i < m.indices.size(); ++i) {
+        const uint32_t a = m.indices[i], b = r.indices[i];
+        REQUIRE(a < m.positions.size());
+        moved_corner += std::memcmp(&m.positions[a], &r.positions[b], sizeof(glm::vec3)) != 0;
+        if (a < n) {
+            moved += a != b;
+            continue;
+        }
+        uint32_t& source = copy_of[a - n];
+        if (source == unset) {
+            out_of_order += a != next_copy++;
+            source = b;
+        }
+        wrong_copy += source != b;
+    }
+    CHECK(moved_corner == 0); // every triangle corner at OpenMesh's position, bit for bit
+    CHECK(moved == 0);        // a corner at an OpenMesh vertex is at OpenMesh's one
+    CHECK(wrong_copy == 0);   // a copy stands for one OpenMesh vertex
+    CHECK(out_of_order == 0); // copies are numbered in the order of their first corner
+    CHECK(next_copy == m.positions.size()); // every copy is used
+    return m.positions.size() - n;
 }
 
 // v / |v| in double, as the loader normalizes file normals.
@@ -127,6 +159,93 @@ glm::vec3 unit(const glm::vec3& v) {
 bool zero_or_bad(const glm::vec3& n) {
     return !std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z) ||
            n == glm::vec3(0.0f);
+}
+
+// The normal that each triangle corner of an OBJ file names, read independently of the loader
+// (v, vn and f lines; repeated vertices removed from a face, the first corner staying; faces of
+// fewer than 3 vertices skipped; fans from the first corner), in triangle order. NaN for a corner
+// without a normal.
+std::vector<glm::vec3> obj_triangle_corner_normals(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::vector<glm::vec3> vn, out;
+    long long nv = 0;
+    std::string line;
+    const auto resolve = [](long long i, long long defined) { return i < 0 ? defined + i : i - 1; };
+    while (std::getline(in, line)) {
+        std::istringstream words(line);
+        std::string keyword, word;
+        words >> keyword;
+        if (keyword == "v") {
+            ++nv;
+        } else if (keyword == "vn") {
+            float c[3];
+            for (float& f : c) {
+                words >> word;
+                f = std::strtof(word.c_str(), nullptr);
+            }
+            vn.emplace_back(c[0], c[1], c[2]);
+        } else if (keyword == "f") {
+            std::vector<long long> v;
+            std::vector<long long> n;
+            while (words >> word) {
+                const size_t s1 = word.find('/');
+                const size_t s2 = s1 == std::string::npos ? s1 : word.find('/', s1 + 1);
+                const long long vi = resolve(std::stoll(word.substr(0, s1)), nv);
+                const bool has_n = s2 != std::string::npos && s2 + 1 < word.size();
+                const long long ni =
+                    has_n ? resolve(std::stoll(word.substr(s2 + 1)), (long long)vn.size()) : -1;
+                if (std::find(v.begin(), v.end(), vi) != v.end()) continue;
+                v.push_back(vi);
+                n.push_back(ni);
+            }
+            if (v.size() < 3) continue;
+            const auto normal = [&](size_t k) {
+                return n[k] < 0 ? glm::vec3(std::nanf("")) : vn.at(size_t(n[k]));
+            };
+            for (size_t k = 1; k + 1 < v.size(); ++k)
+                for (const size_t c : {size_t(0), k, k + 1}) out.push_back(normal(c));
+        }
+    }
+    return out;
+}
+
+struct CornerNormals {
+    size_t repaired_corners = 0;  // corners whose file normal is missing, zero or non-finite
+    size_t repaired_vertices = 0; // vertices used by such corners, and unused vertices
+};
+
+// Every triangle corner of an OBJ mesh has the normal of its file corner, normalized, or (where
+// the file gives none that normalizes) the area-weighted normal of its vertex in OpenMesh's mesh;
+// and no vertex is split more than the normals require (one vertex per OpenMesh vertex and
+// distinct normal). Needs a file where OpenMesh keeps each fan triangle once.
+CornerNormals check_obj_corner_normals(const ssao::Mesh& m, const fs::path& p) {
+    const ssao::Mesh r = ssao::read_mesh_with_openmesh(p);
+    const std::vector<glm::vec3> want = obj_triangle_corner_normals(p);
+    REQUIRE(want.size() == m.indices.size());
+    REQUIRE(r.indices.size() == m.indices.size());
+    const std::vector<glm::vec3> area_weighted = ssao::area_weighted_normals(r);
+    CornerNormals out;
+    size_t mismatched = 0;
+    std::vector<char> repaired(m.positions.size(), 0), used(m.positions.size(), 0);
+    std::set<std::tuple<uint32_t, uint32_t, uint32_t, uint32_t>> distinct;
+    for (size_t i = 0; i < m.indices.size(); ++i) {
+        const uint32_t v = m.indices[i];
+        const bool bad = zero_or_bad(want[i]);
+        const glm::vec3 expected = bad ? area_weighted[r.indices[i]] : unit(want[i]);
+        mismatched += std::memcmp(&m.normals[v], &expected, sizeof expected) != 0;
+        out.repaired_corners += bad;
+        if (bad) repaired[v] = 1;
+        used[v] = 1;
+        uint32_t bits[3];
+        std::memcpy(bits, &m.normals[v], sizeof bits);
+        distinct.emplace(r.indices[i], bits[0], bits[1], bits[2]);
+    }
+    CHECK(mismatched == 0);
+    const size_t n_used = size_t(std::count(used.begin(), used.end(), 1));
+    CHECK(distinct.size() == n_used);
+    out.repaired_vertices =
+        size_t(std::count(repaired.begin(), repaired.end(), 1)) + (m.positions.size() - n_used);
+    return out;
 }
 
 // Bounding box of all positions against the README's rounded figures.
@@ -157,7 +276,8 @@ void check_shared_mesh(const SharedMesh& s) {
     CHECK(m.positions.size() == s.vertices);
     CHECK(m.triangle_count() == s.triangles);
     CHECK(unit_normals(m));
-    check_same_as_openmesh(m, path);
+    CHECK(check_same_as_openmesh(m, path) == 0);
+    CHECK(stats.split_vertices == 0);
     check_bbox(m, s.lo, s.hi, s.tolerance);
     const ssao::Bounds b = ssao::mesh_bounds(m);
     CHECK_FALSE(b.empty);
@@ -171,7 +291,8 @@ void check_shared_mesh(const SharedMesh& s) {
 // ---------------------------------------------------------------------------------------------
 // The shared meshes
 
-TEST_CASE("sponza.obj: counts, OpenMesh's order, and repaired file normals", "[scenes][shared]") {
+TEST_CASE("sponza.obj: counts, OpenMesh's geometry, and the file's per-corner normals",
+          "[scenes][shared]") {
     const fs::path path = ssao::test::shared_mesh("sponza.obj");
     ssao::LoadStats stats;
     const auto t0 = std::chrono::steady_clock::now();
@@ -179,29 +300,21 @@ TEST_CASE("sponza.obj: counts, OpenMesh's order, and repaired file normals", "[s
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     WARN("sponza.obj loaded in " << seconds << " s");
-    CHECK(m.positions.size() == 41292);
+    const size_t copies = check_same_as_openmesh(m, path);
+    // Every corner of sponza names the vn of the same number as its v, so no vertex splits: the
+    // mesh is OpenMesh's 41292 vertices (its 1293 duplicates carry the normals of the corners they
+    // copy).
+    CHECK(copies == 0);
+    CHECK(m.positions.size() == 41292 + copies);
+    CHECK(stats.vertices == m.positions.size());
+    CHECK(stats.split_vertices == copies);
     CHECK(m.triangle_count() == 66454);
     CHECK(stats.file_vertices == 39999);
     CHECK(stats.file_normals);
     CHECK(unit_normals(m));
-    CHECK(stats.normals_replaced > 0);
-
-    const ssao::Mesh r = ssao::read_mesh_with_openmesh(path);
-    CHECK(same_bits(m.positions, r.positions));
-    CHECK(m.indices == r.indices);
-    // File normals are OpenMesh's, normalized; the rest (OpenMesh's duplicates of non-manifold
-    // vertices, and zero normals) are the replaced ones.
-    REQUIRE(r.normals.size() == m.positions.size());
-    size_t bad = 0, mismatched = 0;
-    for (size_t v = 0; v < stats.file_vertices; ++v) {
-        if (zero_or_bad(r.normals[v]))
-            ++bad;
-        else if (unit(r.normals[v]) != m.normals[v])
-            ++mismatched;
-    }
-    CHECK(mismatched == 0);
-    CHECK(bad >= 1); // sponza has one zero vn
-    CHECK(stats.normals_replaced == bad + (m.positions.size() - stats.file_vertices));
+    const CornerNormals c = check_obj_corner_normals(m, path);
+    CHECK(c.repaired_corners >= 1); // sponza has one zero vn
+    CHECK(stats.normals_replaced == c.repaired_vertices);
     check_bbox(m, {-17.403f, -0.907f, -7.799f}, {17.417f, 15.653f, 7.801f}, 0.001f);
 }
 
@@ -236,7 +349,8 @@ TEST_CASE("OBJ: fans, negative indices, non-manifold edges, repeated vertices, n
     const fs::path path = data_dir() / "fan_and_fin.obj";
     ssao::LoadStats stats;
     const ssao::Mesh m = ssao::load_mesh(path, &stats);
-    check_same_as_openmesh(m, path);
+    CHECK(check_same_as_openmesh(m, path) == 0); // normals 1 and 2 agree once normalized
+    check_obj_corner_normals(m, path);
     CHECK(stats.file_vertices == 17);
     CHECK(m.positions.size() == 20); // the fin's third triangle got 3 new vertices
     CHECK(m.triangle_count() == 3 + 2 + 3 + 1);
@@ -245,22 +359,91 @@ TEST_CASE("OBJ: fans, negative indices, non-manifold edges, repeated vertices, n
     CHECK(unit_normals(m));
     CHECK(m.normals[0] == glm::vec3(0, 0, 1));
     CHECK(m.normals[1] == glm::vec3(0, 0, 1)); // (0 0 2) normalized
-    // Zero normal (vertex 5), 12 vertices without one, and the 3 duplicates.
+    // Zero normal (vertex 5), 12 vertices without one, and the 3 duplicates (their corners name
+    // no normal either).
     CHECK(stats.normals_replaced == 16);
+}
+
+TEST_CASE("OBJ: a vertex whose corners name 3 different normals becomes 3 vertices",
+          "[scenes][obj][normals]") {
+    const fs::path dir = temp_dir("corner_normals");
+    // A closed fan of 4 triangles about vertex 1, whose corners name normals 1, 2, 3 and 4;
+    // normal 4 is normal 1 at another length, so it is the same normal once normalized.
+    const fs::path fan = write_file(dir / "fan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv -1 0 0\n"
+                                                     "v 0 -1 0\nvn 0 0 1\nvn 0 1 1\nvn 1 0 1\n"
+                                                     "vn 0 0 3\nf 1//1 2//1 3//1\n"
+                                                     "f 1//2 3//1 4//1\nf 1//3 4//1 5//1\n"
+                                                     "f 1//4 5//1 2//1\n");
+    ssao::LoadStats stats;
+    const ssao::Mesh m = ssao::load_mesh(fan, &stats);
+    CHECK(check_same_as_openmesh(m, fan) == 2);
+    check_obj_corner_normals(m, fan);
+    REQUIRE(m.positions.size() == 7);
+    CHECK(stats.vertices == 7);
+    CHECK(stats.split_vertices == 2);
+    CHECK(stats.normals_replaced == 0);
+    // Vertex 1 keeps the normal of its first corner; the copies follow in corner order.
+    CHECK(m.indices == std::vector<uint32_t>{0, 1, 2, 5, 2, 3, 6, 3, 4, 0, 4, 1});
+    CHECK(m.positions[5] == glm::vec3(0, 0, 0));
+    CHECK(m.positions[6] == glm::vec3(0, 0, 0));
+    CHECK(m.normals[0] == glm::vec3(0, 0, 1));
+    CHECK(m.normals[5] == unit(glm::vec3(0, 1, 1)));
+    CHECK(m.normals[6] == unit(glm::vec3(1, 0, 1)));
+    for (const size_t v : {1, 2, 3, 4}) CHECK(m.normals[v] == glm::vec3(0, 0, 1));
+
+    // Corners that name no normal get the area-weighted normal of their vertex (over both
+    // triangles here), as a vertex without any file normal does, and split from the corners
+    // that name one.
+    const fs::path mixed = write_file(dir / "mixed.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\n"
+                                                         "vn 0 0 1\nf 1//1 2//1 3//1\nf 2 4 3\n");
+    const ssao::Mesh q = ssao::load_mesh(mixed, &stats);
+    CHECK(check_same_as_openmesh(q, mixed) == 2);
+    check_obj_corner_normals(q, mixed);
+    CHECK(q.indices == std::vector<uint32_t>{0, 1, 2, 4, 3, 5});
+    CHECK(stats.split_vertices == 2);
+    CHECK(stats.normals_replaced == 3); // vertex 4 and the two copies
+    REQUIRE(q.normals.size() == 6);
+    CHECK(q.normals[1] == glm::vec3(0, 0, 1));
+    CHECK(q.normals[3] == unit(glm::vec3(-1, -1, 1)));
+    CHECK(q.normals[4] == unit(glm::vec3(-1, -1, 2)));
+    CHECK(q.normals[5] == unit(glm::vec3(-1, -1, 2)));
+}
+
+TEST_CASE("OBJ: a flat-shaded cube gets 3 vertices per corner, each with its face's normal",
+          "[scenes][obj][normals]") {
+    const fs::path path = data_dir() / "flat_cube.obj";
+    ssao::LoadStats stats;
+    const ssao::Mesh m = ssao::load_mesh(path, &stats);
+    CHECK(check_same_as_openmesh(m, path) == 16);
+    check_obj_corner_normals(m, path);
+    CHECK(m.positions.size() == 24);
+    CHECK(m.triangle_count() == 12);
+    CHECK(stats.split_vertices == 16);
+    CHECK(stats.normals_replaced == 0);
+    const glm::vec3 face[6] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {1, 0, 0}, {-1, 0, 0}};
+    for (size_t t = 0; t < m.triangle_count(); ++t)
+        for (int k = 0; k < 3; ++k) CHECK(m.normals[m.indices[3 * t + k]] == face[t / 2]);
+    // OpenMesh's own reader gives each position the normal of its last corner.
+    const ssao::Mesh r = ssao::read_mesh_with_openmesh(path);
+    REQUIRE(r.normals.size() == 8);
+    size_t disagree = 0;
+    for (size_t t = 0; t < r.triangle_count(); ++t)
+        for (int k = 0; k < 3; ++k) disagree += r.normals[r.indices[3 * t + k]] != face[t / 2];
+    CHECK(disagree == 24); // of 36 corners
 }
 
 TEST_CASE("OFF and ascii/binary STL match OpenMesh", "[scenes][off][stl]") {
     ssao::LoadStats stats;
     const fs::path off = data_dir() / "cube_quads.off";
     const ssao::Mesh cube = ssao::load_mesh(off, &stats);
-    check_same_as_openmesh(cube, off);
+    CHECK(check_same_as_openmesh(cube, off) == 0);
     CHECK(cube.positions.size() == 8);
     CHECK(cube.triangle_count() == 12);
     CHECK(unit_normals(cube));
 
     const fs::path stla = data_dir() / "tetra_ascii.stl";
     const ssao::Mesh tetra = ssao::load_mesh(stla, &stats);
-    check_same_as_openmesh(tetra, stla);
+    CHECK(check_same_as_openmesh(tetra, stla) == 0);
     CHECK(tetra.positions.size() == 4);
     CHECK(tetra.triangle_count() == 4);
     CHECK_FALSE(stats.file_normals);
@@ -283,7 +466,7 @@ TEST_CASE("OFF and ascii/binary STL match OpenMesh", "[scenes][off][stl]") {
     }
     const fs::path stlb = write_file(dir / "tetra.stl", b.s);
     const ssao::Mesh tetra_b = ssao::load_mesh(stlb, &stats);
-    check_same_as_openmesh(tetra_b, stlb);
+    CHECK(check_same_as_openmesh(tetra_b, stlb) == 0);
     CHECK(stats.faces_dropped == 1);
     // The degenerate triangle's new corner (1 1 1) stays, unreferenced, as in OpenMesh.
     REQUIRE(tetra_b.positions.size() == 5);
@@ -303,7 +486,7 @@ TEST_CASE("OFF and ascii/binary STL match OpenMesh", "[scenes][off][stl]") {
     }
     const fs::path merged = write_file(dir / "merged.stl", near.s);
     const ssao::Mesh quad = ssao::load_mesh(merged);
-    check_same_as_openmesh(quad, merged);
+    CHECK(check_same_as_openmesh(quad, merged) == 0);
     CHECK(quad.positions.size() == 4);
 
     // NOFF with comments and the counts on the header line (extensions OpenMesh lacks).
@@ -375,7 +558,7 @@ TEST_CASE("PLY ascii, binary little and big endian match OpenMesh", "[scenes][pl
         const fs::path p = write_file(dir / (std::string(format) + ".ply"), cube_ply(format));
         ssao::LoadStats stats;
         meshes.push_back(ssao::load_mesh(p, &stats));
-        check_same_as_openmesh(meshes.back(), p);
+        CHECK(check_same_as_openmesh(meshes.back(), p) == 0);
         CHECK(meshes.back().triangle_count() == 12);
         CHECK(stats.file_normals);
         CHECK(stats.normals_replaced == 0);

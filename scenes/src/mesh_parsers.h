@@ -12,11 +12,18 @@
 
 namespace ssao::detail {
 
+// Marks a corner that the file gives no normal (ParsedMesh::corner_normals).
+constexpr uint32_t kNoNormal = 0xffffffffu;
+
 struct ParsedMesh {
     std::vector<glm::vec3> positions; // file order; all finite
-    // One per position when the file has vertex normals, else empty. Values are as read (any
-    // length, possibly non-finite); NaN marks a vertex the file gave no normal.
+    // The file's normals, empty when it has none; values as read (any length, possibly
+    // non-finite). Per vertex (PLY, OFF): one per position, and every corner of vertex v has
+    // normals[v]. Per corner (OBJ): the vn lines in file order, and corner_normals[i] is the
+    // index of the normal of corner polygon_indices[i], or kNoNormal.
     std::vector<glm::vec3> normals;
+    bool normals_per_corner = false;
+    std::vector<uint32_t> corner_normals; // per corner only: one per entry of polygon_indices
     // Polygons, in file order, as OpenMesh's reader would pass them to ImporterT::add_face:
     // at least 3 distinct in-range indices each.
     std::vector<uint32_t> polygon_indices;
@@ -24,6 +31,7 @@ struct ParsedMesh {
     size_t faces_dropped = 0;           // faces the reader skips for repeated vertices
 
     ParsedMesh() { polygon_starts.push_back(0); }
+    bool has_normals() const { return !normals.empty(); }
     size_t polygon_count() const { return polygon_starts.size() - 1; }
     void end_polygon() { polygon_starts.push_back(polygon_indices.size()); }
 };
@@ -31,8 +39,10 @@ struct ParsedMesh {
 // Whether indices[0, n) repeat a value (OpenMesh's importer then refuses the face).
 bool has_repeated(const uint32_t* indices, size_t n);
 // Removes later repeats from polygon_indices[first, end), keeping first occurrences in order
-// (OpenMesh's OBJReader does this before adding a face).
-void remove_repeated(std::vector<uint32_t>& polygon_indices, size_t first);
+// (OpenMesh's OBJReader does this before adding a face). `parallel`, when given, has one entry per
+// entry of polygon_indices and loses the same entries.
+void remove_repeated(std::vector<uint32_t>& polygon_indices, size_t first,
+                     std::vector<uint32_t>* parallel = nullptr);
 
 // `file` is only used in messages.
 ParsedMesh parse_obj(const std::string& file, std::string_view text);

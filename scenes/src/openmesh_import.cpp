@@ -12,6 +12,7 @@
 
 #include "openmesh_log.h"
 #include "ssao/scenes/reference.h"
+#include "text_io.h"
 
 namespace ssao {
 namespace detail {
@@ -36,27 +37,55 @@ Mesh to_flat(const OmMesh& om) {
 
 } // namespace
 
-Imported import_with_openmesh(const ParsedMesh& parsed) {
+Imported import_with_openmesh(const std::string& file, const ParsedMesh& parsed) {
     OmMesh om;
+    Imported out;
+    // The vertices of each face that add_face creates, in the same order as to_flat lists them.
+    std::vector<uint32_t> face_vertices;
     OpenMeshLogCapture capture;
     {
         OpenMesh::IO::ImporterT<OmMesh> importer(om);
         const size_t nv = parsed.positions.size();
         const size_t nf = parsed.polygon_count();
         om.reserve(nv, nv + nf, nf);
+        out.corners.reserve(parsed.polygon_indices.size());
+        face_vertices.reserve(parsed.polygon_indices.size());
         for (const glm::vec3& p : parsed.positions)
             importer.add_vertex(OpenMesh::Vec3f(p.x, p.y, p.z));
+        // slot[v]: the position of file vertex v in the polygon being added (its vertices are
+        // distinct, so this is unambiguous).
+        std::vector<uint32_t> slot(nv);
         OpenMesh::IO::BaseImporter::VHandles handles;
         for (size_t f = 0; f < nf; ++f) {
+            const size_t start = parsed.polygon_starts[f], end = parsed.polygon_starts[f + 1];
             handles.clear();
-            for (size_t i = parsed.polygon_starts[f]; i < parsed.polygon_starts[f + 1]; ++i)
+            for (size_t i = start; i < end; ++i) {
                 handles.emplace_back(static_cast<int>(parsed.polygon_indices[i]));
+                slot[parsed.polygon_indices[i]] = static_cast<uint32_t>(i - start);
+            }
+            const size_t faces_before = om.n_faces(), vertices_before = om.n_vertices();
             importer.add_face(handles);
+            // The fan's triangles that OpenMesh accepted use the polygon's vertices; when it
+            // refuses the fan's last one it adds the whole polygon again on fresh copies of its
+            // vertices, created in corner order.
+            for (size_t t = faces_before; t < om.n_faces(); ++t)
+                for (const auto vh : om.fv_range(OmMesh::FaceHandle(static_cast<int>(t)))) {
+                    const size_t v = static_cast<size_t>(vh.idx());
+                    const size_t j = v >= vertices_before ? v - vertices_before
+                                     : v < nv             ? slot[v]
+                                                          : end - start;
+                    if (j >= end - start || (v < vertices_before && handles[j].idx() != vh.idx()))
+                        fail(file, "OpenMesh's importer made a face that is not of polygon " +
+                                       std::to_string(f));
+                    out.corners.push_back(start + j);
+                    face_vertices.push_back(static_cast<uint32_t>(v));
+                }
         }
     }
-    Imported out;
     out.openmesh_log = capture.text();
     out.mesh = to_flat(om);
+    if (out.mesh.indices != face_vertices)
+        fail(file, "OpenMesh's faces changed their corners after they were added");
     out.file_vertices = parsed.positions.size();
     return out;
 }

@@ -1,7 +1,6 @@
 // Wavefront OBJ: v, vn, vt and f lines; everything else (groups, materials, smoothing, lines,
 // points) is ignored, as OpenMesh's OBJReader does.
 #include <cmath>
-#include <limits>
 
 #include "mesh_parsers.h"
 #include "text_io.h"
@@ -20,7 +19,6 @@ struct ObjState {
     const std::string& file;
     size_t line = 0;
     ParsedMesh out;
-    std::vector<glm::vec3> file_normals;
     size_t texcoord_count = 0;
     std::vector<Corner> corners;
     std::vector<size_t> face_starts{0};
@@ -73,7 +71,7 @@ struct ObjState {
         n.x = number(tokens, "normal", false);
         n.y = number(tokens, "normal", false);
         n.z = number(tokens, "normal", false);
-        file_normals.push_back(n); // non-finite ones are replaced later, not dropped
+        out.normals.push_back(n); // non-finite ones are replaced later, not dropped
     }
 
     void face(Tokens& tokens) {
@@ -99,7 +97,7 @@ struct ObjState {
             if (n_parts > 1 && !parts[1].empty())
                 c.t = index(parts[1], texcoord_count, "texture coordinate");
             if (n_parts > 2 && !parts[2].empty())
-                c.n = index(parts[2], file_normals.size(), "normal");
+                c.n = index(parts[2], out.normals.size(), "normal");
             corners.push_back(c);
             ++count;
         }
@@ -120,30 +118,34 @@ struct ObjState {
             for (size_t i = face_starts[f]; i < face_starts[f + 1]; ++i) {
                 check(corners[i].v, out.positions.size(), "vertex");
                 check(corners[i].t, texcoord_count, "texture coordinate");
-                check(corners[i].n, file_normals.size(), "normal");
+                check(corners[i].n, out.normals.size(), "normal");
             }
         }
     }
 
-    // Same order of effects as OpenMesh's OBJReader: each corner's normal is assigned to its
-    // vertex (the last assignment wins), then repeated vertices are removed from the face and it
-    // is added when 3 or more remain.
+    // Polygons as OpenMesh's OBJReader forms them: repeated vertices are removed from the face
+    // (the first corner of a vertex stays) and it is added when 3 or more remain. Unlike that
+    // reader, which assigns each corner's normal to its vertex (the last corner wins), every
+    // kept corner keeps its own normal index; load_mesh gives each distinct normal of a vertex
+    // its own copy of the vertex.
     void build_polygons() {
-        if (!file_normals.empty())
-            out.normals.assign(out.positions.size(),
-                               glm::vec3(std::numeric_limits<float>::quiet_NaN()));
+        const bool with_normals = !out.normals.empty();
+        out.normals_per_corner = with_normals;
         for (size_t f = 0; f + 1 < face_starts.size(); ++f) {
             const size_t first = out.polygon_indices.size();
             for (size_t i = face_starts[f]; i < face_starts[f + 1]; ++i) {
                 const Corner& c = corners[i];
-                if (c.n >= 0) out.normals[c.v] = file_normals[c.n];
                 out.polygon_indices.push_back(static_cast<uint32_t>(c.v));
+                if (with_normals)
+                    out.corner_normals.push_back(c.n >= 0 ? static_cast<uint32_t>(c.n) : kNoNormal);
             }
-            remove_repeated(out.polygon_indices, first);
+            remove_repeated(out.polygon_indices, first,
+                            with_normals ? &out.corner_normals : nullptr);
             if (out.polygon_indices.size() - first >= 3) {
                 out.end_polygon();
             } else {
                 out.polygon_indices.resize(first);
+                if (with_normals) out.corner_normals.resize(first);
                 ++out.faces_dropped;
             }
         }

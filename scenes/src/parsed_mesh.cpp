@@ -25,15 +25,19 @@ bool has_repeated(const uint32_t* indices, size_t n) {
     return false;
 }
 
-void remove_repeated(std::vector<uint32_t>& v, size_t first) {
+void remove_repeated(std::vector<uint32_t>& v, size_t first, std::vector<uint32_t>* parallel) {
     const size_t n = v.size() - first;
     if (!has_repeated(v.data() + first, n)) return;
     std::unordered_set<uint32_t> seen;
     seen.reserve(n);
     size_t out = first;
     for (size_t i = first; i < v.size(); ++i)
-        if (seen.insert(v[i]).second) v[out++] = v[i];
+        if (seen.insert(v[i]).second) {
+            if (parallel) (*parallel)[out] = (*parallel)[i];
+            v[out++] = v[i];
+        }
     v.resize(out);
+    if (parallel) parallel->resize(out);
 }
 
 } // namespace ssao::detail

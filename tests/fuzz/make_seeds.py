@@ -21,7 +21,8 @@ def loader(name, kind, text):
     put("loaders", name, bytes([kind]) + (text.encode() if isinstance(text, str) else text))
 
 
-for fname, kind in (("fan_and_fin.obj", 0), ("cube_quads.off", 2), ("tetra_ascii.stl", 3)):
+for fname, kind in (("fan_and_fin.obj", 0), ("flat_cube.obj", 0), ("cube_quads.off", 2),
+                    ("tetra_ascii.stl", 3)):
     with open(os.path.join(data, fname), "rb") as f:
         loader(fname, kind, f.read())
 

@@ -6,6 +6,7 @@
 #include "common.h"
 #include "depth.h"
 #include "geometry.h"
+#include "normals.h"
 #include "sizes.h"
 #include "ssao_cases.h"
 
@@ -26,6 +27,7 @@ inline const std::vector<Entry>& all_cases() {
         {"million-subpixel", million_subpixel},
         {"degenerate", degenerate},
         {"watertight", watertight},
+        {"corner-normals", corner_normals},
         {"depth-reconstruction", depth_reconstruction},
         {"depth-precision-ao", depth_precision_ao},
         {"far-plane-vanish", far_plane_vanish},

@@ -27,7 +27,7 @@ namespace ssao::workload {
 
 constexpr int kWidth = 1920, kHeight = 1080;
 constexpr const char* kStandardVersion = "ssao-bench-1";
-constexpr const char* kExtendedVersion = "ssao-bench-ext-1";
+constexpr const char* kExtendedVersion = "ssao-bench-ext-2";
 
 // --- the two parameter presets -------------------------------------------------------------------
 
@@ -269,7 +269,7 @@ inline std::vector<ExpectedHashes> extended_expected() {
     // clang-format off
     return {
         // @@extended-hashes
-        {"sponza/heavy", {0xdb46a2878c8d3b2eu, 0x4b9764ff30e228eeu, 0x7d4fa1b816e6aaccu, 0x03be9445f43fe2c8u, 0x960f5bae8fcc91e3u}},
+        {"sponza/heavy", {0xdb46a2878c8d3b2eu, 0xd6083f86dd73acefu, 0x7d4fa1b816e6aaccu, 0x1eebad4c72f41a22u, 0x133938a20d8e5f44u}},
         {"bun_zipper/heavy", {0x752b22ae2de042e7u, 0x6d26b70c37b93e62u, 0xf8697af534358f07u, 0x0f2d225e48f23541u, 0x231ca088d57f8d99u}},
         {"CornellBox-Original/heavy", {0x55954e7747fae9dcu, 0x504a7abf0abb54efu, 0xca08346490af1455u, 0x704ed51b82939e23u, 0x8e867b9d8a356bc9u}},
         {"ogre/heavy", {0x637982b7fadf9ad9u, 0xdacb41989fee02bbu, 0x50c2a845b8be7691u, 0xcc36861a0efb4180u, 0x164a47eb9478b3dcu}},

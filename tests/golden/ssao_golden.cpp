@@ -71,6 +71,30 @@ SsaoParams pin(int samples, float radius, float bias, int falloff_power, int noi
     return p;
 }
 
+// The horizon method's cases: the same structured bindings, the seed method's group at its
+// defaults (it is not read).
+SsaoParams pin_horizon(int slices, int steps, int spacing_power, uint64_t seed, float radius,
+                       float bias, int falloff_power, int blur_size, float blur_depth_tolerance) {
+    SsaoParams p;
+    auto& [p_method, p_occlusion, p_sampling, p_horizon, p_blur] = p;
+    auto& [p_radius, p_bias, p_falloff] = p_occlusion;
+    auto& [p_slices, p_steps, p_spacing, p_seed] = p_horizon;
+    auto& [p_blur_mode, p_blur_size, p_tolerance] = p_blur;
+    p_method = AoMethod::horizon;
+    p_sampling = SeedSampling{}; // read by the seed method only
+    p_radius = radius;
+    p_bias = bias;
+    p_falloff = falloff_power;
+    p_slices = slices;
+    p_steps = steps;
+    p_spacing = spacing_power;
+    p_seed = seed;
+    p_blur_mode = BlurMode::box;
+    p_blur_size = blur_size;
+    p_tolerance = blur_depth_tolerance;
+    return p;
+}
+
 // Radii are 5 to 10 % of each scene's bounding-box diagonal (the tool's default is 3 %), so that
 // the occlusion reads in the small previews and few values are exactly 1; the other parameters vary
 // from case to case so that every kernel branch (hemisphere and sphere kernels, binary and
@@ -94,6 +118,13 @@ const std::vector<Case>& all_cases() {
          pin(16, 0.25f, 0.02f, 1, 4, 5, true, 4, 0.05f), true},
         {"builtin_box_inside", "tests/golden/views/box_inside.view", 320, 180,
          pin(20, 0.2f, 0.02f, 2, 6, 9, false, 6, 0.05f), true},
+        // The horizon method: quadratic and linear spacing, every falloff kind, odd sizes.
+        {"horizon_sponza", "shared/meshes/sponza.view", 640, 360,
+         pin_horizon(2, 8, 2, 1, 2.0f, 0.02f, 1, 4, 0.05f), false},
+        {"horizon_default", "scenes/data/default.scene", 640, 360,
+         pin_horizon(3, 6, 1, 5, 1.0f, 0.02f, 2, 3, 0.05f), false},
+        {"horizon_box_inside", "tests/golden/views/box_inside.view", 333, 187,
+         pin_horizon(1, 5, 2, 3, 0.2f, 0.0f, 0, 3, 0.1f), true},
     };
     return cases;
 }
@@ -114,6 +145,16 @@ fs::path resolve(const std::string& source) {
 
 std::string params_text(const SsaoParams& p) {
     char buf[512];
+    if (p.method == AoMethod::horizon) {
+        std::snprintf(buf, sizeof buf,
+                      "method=horizon slices=%d steps=%d spacing_power=%d seed=%llu radius=%.9g "
+                      "bias=%.9g falloff_power=%d blur_size=%d blur_depth_tolerance=%.9g",
+                      p.horizon.slices, p.horizon.steps, p.horizon.spacing_power,
+                      (unsigned long long)p.horizon.seed, double(p.occlusion.radius),
+                      double(p.occlusion.bias), p.occlusion.falloff_power, p.blur.size,
+                      double(p.blur.depth_tolerance));
+        return buf;
+    }
     std::snprintf(buf, sizeof buf,
                   "samples=%d radius=%.9g bias=%.9g falloff_power=%d noise_size=%d seed=%llu "
                   "hemisphere=%s blur_size=%d blur_depth_tolerance=%.9g",

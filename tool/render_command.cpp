@@ -148,7 +148,13 @@ int render_command(int argc, char** argv) {
         j["triangles"] = scene.mesh.triangle_count();
         j["threads"] = threads;
         j["kernel"] = to_string(frame.path);
-        j["samples"] = params.sampling.samples;
+        j["method"] = to_string(params.method);
+        if (params.method == AoMethod::seed) {
+            j["samples"] = params.sampling.samples;
+        } else {
+            j["horizon_slices"] = params.horizon.slices;
+            j["horizon_steps"] = params.horizon.steps;
+        }
         j["radius"] = json_float(params.occlusion.radius);
         j["bias"] = json_float(params.occlusion.bias);
         j["falloff"] = params.occlusion.falloff_power;
@@ -166,11 +172,10 @@ int render_command(int argc, char** argv) {
         j["outputs"] = outputs;
         std::fputs(json_text(j).c_str(), stdout);
     } else {
-        const std::string sampling =
-            params.method == AoMethod::seed
-                ? std::to_string(params.sampling.samples) + " samples"
-                : std::to_string(params.horizon.slices) + " slices x " +
-                      std::to_string(params.horizon.steps) + " steps";
+        const std::string sampling = params.method == AoMethod::seed
+                                         ? std::to_string(params.sampling.samples) + " samples"
+                                         : std::to_string(params.horizon.slices) + " slices x " +
+                                               std::to_string(params.horizon.steps) + " steps";
         std::printf("%s: %dx%d, %zu triangles, %d thread%s, SIMD path %s, method %s, %s, "
                     "radius %g, blur %s\n",
                     o.file.c_str(), g.width(), g.height(), scene.mesh.triangle_count(), threads,

@@ -23,11 +23,10 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     const GBuffer& g = in.gbuffer;
     const Projection& proj = in.projection;
     const int W = g.width(), H = g.height();
-    FloatPlane &rd_dx = ws.horizon.inv_dist_dx, &rd_dy = ws.horizon.inv_dist_dy;
-    rd_dx.resize(W, H);
-    rd_dy.resize(W, H);
-    // rd of a pixel, recomputed where needed rather than stored: the kernels derive it from the
-    // depth they fetch with the same expression, so the planes and the fetches agree bit for bit.
+    FloatPlane& surface = ws.horizon.surface;
+    surface.resize(4 * W, H);
+    // rd of a pixel, computed once per row here; the texel keeps it beside its slopes, so the
+    // centre, the fetches and the slopes agree bit for bit.
     const auto rd_row = [&](int y, float* r) {
         const float* d = g.depth.row(y);
         for (int x = 0; x < W; ++x)
@@ -42,18 +41,20 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
             rd_row(y, r);
             if (y > 0) rd_row(y - 1, below);
             if (y + 1 < H) rd_row(y + 1, above);
-            float *dx = rd_dx.row(y), *dy = rd_dy.row(y);
-            for (int x = 0; x < W; ++x) {
+            float* texel = surface.row(y);
+            for (int x = 0; x < W; ++x, texel += 4) {
+                texel[0] = r[x];
+                texel[3] = 0.0f;
                 if (!(r[x] > 0.0f)) {
-                    dx[x] = dy[x] = 0.0f;
+                    texel[1] = texel[2] = 0.0f;
                     continue;
                 }
                 const bool left = x > 0 && r[x - 1] > 0.0f, right = x + 1 < W && r[x + 1] > 0.0f;
-                dx[x] = pick_slope(left, left ? r[x] - r[x - 1] : 0.0f, right,
-                                   right ? r[x + 1] - r[x] : 0.0f);
+                texel[1] = pick_slope(left, left ? r[x] - r[x - 1] : 0.0f, right,
+                                      right ? r[x + 1] - r[x] : 0.0f);
                 const bool down = y > 0 && below[x] > 0.0f, up = y + 1 < H && above[x] > 0.0f;
-                dy[x] = pick_slope(down, down ? r[x] - below[x] : 0.0f, up,
-                                   up ? above[x] - r[x] : 0.0f);
+                texel[2] = pick_slope(down, down ? r[x] - below[x] : 0.0f, up,
+                                      up ? above[x] - r[x] : 0.0f);
             }
         }
     });
@@ -62,16 +63,13 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     const HorizonSampling& hp = in.params.horizon;
     out.resize(W, H);
     HorizonJob j;
-    j.depth = g.depth.data();
     j.stride = g.depth.stride();
     j.width = W;
     j.height = H;
     j.eye_inv_w = in.view.eye_inv_w.data();
     j.ndc_x_inv_p00 = in.view.ndc_x_inv_p00.data();
-    j.inv_p32 = proj.inv_p32;
-    j.p22_over_p32 = proj.p22_over_p32;
-    j.inv_dist_dx = rd_dx.data();
-    j.inv_dist_dy = rd_dy.data();
+    j.surface = surface.data();
+    j.surface_stride = surface.stride() / 4;
     j.out = out.data();
     j.slices = hp.slices;
     j.steps = hp.steps;

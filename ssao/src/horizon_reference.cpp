@@ -54,7 +54,8 @@ inline float occlusion_falloff(const HorizonJob& j, float distance) {
 
 float ambient_occlusion(const HorizonJob& j, int x, int y) {
     const size_t at = size_t(y) * j.stride + size_t(x);
-    if (!(j.depth[at] < 1.0f)) return 1.0f; // background: nothing to occlude
+    const float* centre = j.surface + 4 * (size_t(y) * j.surface_stride + size_t(x));
+    if (!(centre[0] > 0.0f)) return 1.0f; // background: nothing to occlude
 
     // F in eye space (the seed method's set-up, same bits), and its geometric normal from the
     // pixel's screen-space plane: with rd = 1 / distance = n . r(q) / c along the view ray r(q) of
@@ -65,11 +66,9 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
     const float ndc_x_inv_p00 = j.ndc_x_inv_p00[x];
     const Vec3 p = {ndc_x_inv_p00 * dist, ndc_y_inv_p11 * dist, -dist};
     Vec3 n;
-    n.x = j.inv_dist_dx[at] * j.half_width_p00;
-    n.y = j.inv_dist_dy[at] * j.half_height_p11;
-    const float rd_centre =
-        inv_eye_distance_at_ndc_depth(j.depth[at] * 2.0f - 1.0f, j.inv_p32, j.p22_over_p32);
-    n.z = (n.x * ndc_x_inv_p00 + n.y * ndc_y_inv_p11) - rd_centre;
+    n.x = centre[1] * j.half_width_p00;
+    n.y = centre[2] * j.half_height_p11;
+    n.z = (n.x * ndc_x_inv_p00 + n.y * ndc_y_inv_p11) - centre[0];
     n = scale3(n, 1.0f / __builtin_sqrtf(dot3(n, n)));
     if (dot3(n, p) > 0.0f) n = {-n.x, -n.y, -n.z}; // face the viewer
     const Vec3 v = scale3(p, -1.0f / __builtin_sqrtf(dot3(p, p)));
@@ -123,13 +122,10 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
                     continue;
                 // Plane fetch: the texel's surface plane intersected with q's view ray.
                 const float tx = __builtin_floorf(qx), ty = __builtin_floorf(qy);
-                const size_t t_at = size_t(ty) * j.stride + size_t(tx);
-                const float depth_texel = j.depth[t_at];
-                if (!(depth_texel < 1.0f)) continue; // background
-                const float rd_texel = inv_eye_distance_at_ndc_depth(depth_texel * 2.0f - 1.0f,
-                                                                     j.inv_p32, j.p22_over_p32);
-                const float rd = (rd_texel + j.inv_dist_dx[t_at] * (qx - (tx + 0.5f))) +
-                                 j.inv_dist_dy[t_at] * (qy - (ty + 0.5f));
+                const float* texel = j.surface + 4 * (size_t(ty) * j.surface_stride + size_t(tx));
+                if (!(texel[0] > 0.0f)) continue; // background
+                const float rd =
+                    (texel[0] + texel[1] * (qx - (tx + 0.5f))) + texel[2] * (qy - (ty + 0.5f));
                 if (!(rd > 0.0f)) continue;
                 const float sample_dist = 1.0f / rd;
                 const float ndc_x = qx * j.two_over_width - 1.0f;

@@ -38,12 +38,6 @@ inline F arc_measure(F h, F cos_h, F sin_h, F cos_g, F sin_g) {
     return L::mul(L::set1(0.25f), L::add(L::sub(cos_g, cos_2h_g), L::mul(L::mul(two, h), sin_g)));
 }
 
-// inv_eye_distance_at_ndc_depth (path_abi.h), lane by lane.
-inline F inv_eye_distance(const HorizonJob& j, F depth) {
-    const F ndc_z = L::sub(L::mul(depth, L::set1(2.0f)), L::set1(1.0f));
-    return L::add(L::mul(ndc_z, L::set1(j.inv_p32)), L::set1(j.p22_over_p32));
-}
-
 inline F occlusion_falloff(const HorizonJob& j, F distance) {
     const F base = L::sub(L::set1(1.0f), L::mul(distance, L::set1(j.inv_radius)));
     F w = L::set1(1.0f);
@@ -91,7 +85,9 @@ inline Side start_side(bool positive, F gamma, F cos_g, F sin_g) {
     return side;
 }
 
-// One step of one side, `signed_offset` pixels from the pixel centre along the slice.
+// One step of one side, `signed_offset` pixels from the pixel centre along the slice. No branch:
+// which lanes are masked off is data-dependent, so a branch would mispredict, and straight-line
+// steps let one step's loads overlap the previous step's arithmetic.
 inline void march_step(const HorizonJob& j, const PixelFrame& px, const Slice& sl, F signed_offset,
                        Side& side) {
     const F one = L::set1(1.0f), zero = L::zero(), half = L::set1(0.5f);
@@ -100,17 +96,13 @@ inline void march_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
     M m = L::mand(L::mand(L::ge(qx, zero), L::lt(qx, L::set1(float(j.width)))),
                   L::mand(L::ge(qy, zero), L::lt(qy, L::set1(float(j.height)))));
     m = L::mand(m, sl.valid);
-    if (!L::any(m)) return;
     const F tx = L::floor(qx), ty = L::floor(qy);
-    // Masked lanes load index 0 (in bounds), as the gathers require.
-    const I index = L::imul_add(L::to_int(L::select(m, ty, zero)), int(j.stride),
+    // Masked lanes load texel 0 (in bounds): every lane loads.
+    const I index = L::imul_add(L::to_int(L::select(m, ty, zero)), int(j.surface_stride),
                                 L::to_int(L::select(m, tx, zero)));
-    const F depth_texel = L::gather(j.depth, index, m, one);
-    m = L::mand(m, L::lt(depth_texel, one));
-    if (!L::any(m)) return;
-    const F rd_texel = inv_eye_distance(j, depth_texel);
-    const F slope_x = L::gather(j.inv_dist_dx, index, m, zero);
-    const F slope_y = L::gather(j.inv_dist_dy, index, m, zero);
+    F rd_texel, slope_x, slope_y;
+    L::gather_texel3(j.surface, index, rd_texel, slope_x, slope_y);
+    m = L::mand(m, L::gt(rd_texel, zero));
     const F rd = L::add(L::add(rd_texel, L::mul(slope_x, L::sub(qx, L::add(tx, half)))),
                         L::mul(slope_y, L::sub(qy, L::add(ty, half))));
     m = L::mand(m, L::gt(rd, zero));
@@ -126,12 +118,10 @@ inline void march_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
     side.t_prev = L::select(m, t, side.t_prev);
     m = L::mand(m,
                 L::mand(L::lt(t2, L::set1(j.radius2)), L::gt(dot3(d, px.n), L::set1(j.bias_eye))));
-    if (!L::any(m)) return;
     F cos_h = L::div(dot3(d, px.v), t);
     cos_h = L::select(L::gt(cos_h, one), one,
                       L::select(L::lt(cos_h, L::set1(-1.0f)), L::set1(-1.0f), cos_h));
     m = L::mand(m, L::gt(cos_h, side.cos_cur));
-    if (!L::any(m)) return; // no lane rises: acos and the arc are not needed
     const F sin_abs = L::sqrt(L::sub(one, L::mul(cos_h, cos_h)));
     const F h_abs = det::acos<L>(cos_h);
     const F h = side.positive ? h_abs : L::neg(h_abs);
@@ -148,8 +138,14 @@ inline void march_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
 inline F group_ao(const HorizonJob& j, int x0, int y) {
     const F one = L::set1(1.0f), zero = L::zero(), half = L::set1(0.5f);
     const size_t at = size_t(y) * j.stride + size_t(x0);
-    const F depth = L::load(j.depth + at);
-    const M foreground = L::lt(depth, one);
+    // Lanes past the width (the row's last group) read texel 0 of the row; their output lands in
+    // the row padding.
+    const F columns = L::add(L::set1(float(x0)), L::iota());
+    const M inside = L::lt(columns, L::set1(float(j.width)));
+    F rd_centre, slope_x, slope_y;
+    L::gather_texel3(j.surface + 4 * size_t(y) * j.surface_stride,
+                     L::to_int(L::select(inside, columns, zero)), rd_centre, slope_x, slope_y);
+    const M foreground = L::mand(inside, L::gt(rd_centre, zero));
     if (!L::any(foreground)) return one;
 
     const F dist = L::load(j.eye_inv_w + at);
@@ -159,10 +155,10 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
     const Vec3 p = {L::mul(ndc_x_inv_p00, dist), L::mul(L::set1(ndc_y_inv_p11), dist),
                     L::neg(dist)};
     Vec3 n;
-    n.x = L::mul(L::load(j.inv_dist_dx + at), L::set1(j.half_width_p00));
-    n.y = L::mul(L::load(j.inv_dist_dy + at), L::set1(j.half_height_p11));
-    n.z = L::sub(L::add(L::mul(n.x, ndc_x_inv_p00), L::mul(n.y, L::set1(ndc_y_inv_p11))),
-                 inv_eye_distance(j, depth));
+    n.x = L::mul(slope_x, L::set1(j.half_width_p00));
+    n.y = L::mul(slope_y, L::set1(j.half_height_p11));
+    n.z =
+        L::sub(L::add(L::mul(n.x, ndc_x_inv_p00), L::mul(n.y, L::set1(ndc_y_inv_p11))), rd_centre);
     n = scale3(n, L::div(one, L::sqrt(dot3(n, n))));
     const M away = L::gt(dot3(n, p), zero);
     n = {L::select(away, L::neg(n.x), n.x), L::select(away, L::neg(n.y), n.y),

@@ -47,18 +47,19 @@ struct SeedJob {
 
 // The horizon method (horizon_reference.cpp, horizon_simd.inl).
 struct HorizonJob {
-    const float* depth; // window depth, row 0 at the bottom, `stride` floats per row
-    size_t stride;
+    size_t stride; // floats per row of eye_inv_w and out
     int width, height;
     const float* eye_inv_w;     // eye distance -z per pixel (ViewSpace::eye_inv_w)
     const float* ndc_x_inv_p00; // per column (ViewSpace::ndc_x_inv_p00)
-    // Each pixel's surface as a screen-space plane: rd = 1 / eye distance at the texel centre
-    // (inv_eye_distance_at_ndc_depth of its depth) and its steps per pixel in x and y, the
-    // one-sided differences of smaller magnitude (0 for background). rd is affine in screen space
-    // on a planar surface, so this plane gives the steps' plane fetch and the centre's normal.
-    const float *inv_dist_dx, *inv_dist_dy;
-    float inv_p32, p22_over_p32;
-    float* out; // raw AO, same stride
+    // Each pixel's surface as a screen-space plane, one 16-byte texel per pixel at
+    // surface + 4 (y surface_stride + x): rd = 1 / eye distance at the texel centre
+    // (inv_eye_distance_at_ndc_depth of its depth, 0 for background), its steps per pixel in x
+    // and y (the one-sided differences of smaller magnitude), and 0. rd is affine in screen space
+    // on a planar surface, so this plane gives the steps' plane fetch and the centre's normal; one
+    // texel is one load where three planes would be three.
+    const float* surface;
+    size_t surface_stride; // texels per row
+    float* out;            // raw AO, `stride` floats per row
     int slices, steps;
     float inv_steps;        // 1 / steps
     bool quadratic_spacing; // steps at ((k + jitter) / K)^2 of the radius, else linear

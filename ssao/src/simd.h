@@ -59,6 +59,16 @@ struct Lanes {
                                 base[_mm_extract_epi32(idx, 2)], base[_mm_extract_epi32(idx, 3)]);
         return _mm_blendv_ps(fallback, v, m);
     }
+    // The first three floats of the 16-byte texels at `texels + 4 idx`, one 128-bit load per lane
+    // and a transpose: a third of the loads three separate planes would need. Every lane loads.
+    static void gather_texel3(const float* texels, I idx, F& a, F& b, F& c) {
+        F t0 = _mm_load_ps(texels + 4 * size_t(uint32_t(_mm_cvtsi128_si32(idx))));
+        F t1 = _mm_load_ps(texels + 4 * size_t(uint32_t(_mm_extract_epi32(idx, 1))));
+        F t2 = _mm_load_ps(texels + 4 * size_t(uint32_t(_mm_extract_epi32(idx, 2))));
+        F t3 = _mm_load_ps(texels + 4 * size_t(uint32_t(_mm_extract_epi32(idx, 3))));
+        _MM_TRANSPOSE4_PS(t0, t1, t2, t3);
+        a = t0, b = t1, c = t2;
+    }
 };
 #elif defined(SSAO_ISA_AVX2)
 struct Lanes {
@@ -102,6 +112,20 @@ struct Lanes {
     static F gather(const float* base, I idx, M m, F fallback) {
         return _mm256_mask_i32gather_ps(fallback, base, idx, m, 4);
     }
+    // As the SSE4.1 twin: eight 128-bit loads (lane i and i + 4 share a register), then a 4x4
+    // transpose in each half. Cheaper than three gathers on AMD's gather microcode.
+    static void gather_texel3(const float* texels, I idx, F& a, F& b, F& c) {
+        alignas(32) uint32_t i[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(i), idx);
+        const auto texel = [&](int lane) { return _mm_load_ps(texels + 4 * size_t(i[lane])); };
+        const F r0 = _mm256_set_m128(texel(4), texel(0)), r1 = _mm256_set_m128(texel(5), texel(1));
+        const F r2 = _mm256_set_m128(texel(6), texel(2)), r3 = _mm256_set_m128(texel(7), texel(3));
+        const F lo01 = _mm256_unpacklo_ps(r0, r1), lo23 = _mm256_unpacklo_ps(r2, r3);
+        const F hi01 = _mm256_unpackhi_ps(r0, r1), hi23 = _mm256_unpackhi_ps(r2, r3);
+        a = _mm256_shuffle_ps(lo01, lo23, _MM_SHUFFLE(1, 0, 1, 0));
+        b = _mm256_shuffle_ps(lo01, lo23, _MM_SHUFFLE(3, 2, 3, 2));
+        c = _mm256_shuffle_ps(hi01, hi23, _MM_SHUFFLE(1, 0, 1, 0));
+    }
 };
 #elif defined(SSAO_ISA_AVX512)
 struct Lanes {
@@ -138,7 +162,9 @@ struct Lanes {
     static M mnot(M a) { return M(~a); }
     static bool any(M m) { return m != 0; }
     static F select(M m, F a, F b) { return _mm512_mask_blend_ps(m, b, a); }
-    static I to_int(F a) { return _mm512_cvttps_epi32(a); }
+    // maskz forms here and below: GCC 12's unmasked intrinsics start from a self-initialised
+    // "undefined" register, which -Wuninitialized reports once inlined.
+    static I to_int(F a) { return _mm512_maskz_cvttps_epi32(M(0xffff), a); }
     static I imul_add(I a, int s, I b) {
         return _mm512_add_epi32(_mm512_mullo_epi32(a, _mm512_set1_epi32(s)), b);
     }
@@ -154,6 +180,16 @@ struct Lanes {
     static F from_int(I a) { return _mm512_cvtepi32_ps(a); }
     static F gather(const float* base, I idx, M m, F fallback) {
         return _mm512_mask_i32gather_ps(fallback, m, idx, base, 4);
+    }
+    // Three gathers of the texels' first floats (gathers are cheap on AVX-512 parts).
+    static void gather_texel3(const float* texels, I idx, F& a, F& b, F& c) {
+        const I at = _mm512_maskz_slli_epi32(M(0xffff), idx, 2);
+        const F none = _mm512_setzero_ps();
+        a = _mm512_mask_i32gather_ps(none, M(0xffff), at, texels, 4);
+        b = _mm512_mask_i32gather_ps(none, M(0xffff), _mm512_add_epi32(at, _mm512_set1_epi32(1)),
+                                     texels, 4);
+        c = _mm512_mask_i32gather_ps(none, M(0xffff), _mm512_add_epi32(at, _mm512_set1_epi32(2)),
+                                     texels, 4);
     }
 };
 #else

@@ -26,10 +26,10 @@ struct SsaoWorkspace {
     ViewSpace view;                     // the pre-pass
     FloatPlane eye_distance, blur_tmp;  // the blurs'
     std::vector<float> seed_noise_rows; // the seed method's noise tile repeated along a row
-    // The horizon method's slopes of inverse eye distance per pixel (HorizonJob); allocated only
-    // when the method runs.
+    // The horizon method's surface texels (inverse eye distance and its slopes per pixel, 4 floats
+    // each: a plane 4 W wide); allocated only when the method runs.
     struct HorizonPlanes {
-        FloatPlane inv_dist_dx, inv_dist_dy;
+        FloatPlane surface;
     } horizon;
 };
 void compute_ao(const GBuffer& gbuffer, const Projection& projection, const SsaoParams& params,

@@ -243,7 +243,7 @@ TEST_CASE("ssao: blurs keep a constant image constant, the depth blur respects d
         for (int x = 0; x < cam.width; ++x)
             step.at(x, y) = r.g.prim_id.at(x, y) < 2 ? 0.25f : 0.75f;
     for (SimdPath k : supported_paths())
-        for (BlurMode b : {BlurMode::box, BlurMode::depth}) {
+        for (BlurMode b : {BlurMode::box, BlurMode::depth, BlurMode::plane}) {
             SsaoParams p = params_with(0.3f);
             p.blur.mode = b;
             const FloatPlane out = blur_ao(flat, r.g, r.proj, p, k, 3);
@@ -256,11 +256,75 @@ TEST_CASE("ssao: blurs keep a constant image constant, the depth blur respects d
                 }
             INFO(to_string(k) << " " << to_string(b));
             CHECK(changed == 0);
-            if (b == BlurMode::depth)
+            if (b != BlurMode::box)
                 CHECK(mixed == 0);
             else
                 CHECK(mixed > 0); // the plain box does mix: the test can tell them apart
         }
+}
+
+TEST_CASE("ssao: the plane-aware blur mixes along a plane and not across a crease", "[ssao]") {
+    // A floor (y = 0) meeting a back wall (z = -2) in a crease: same depth on both sides of it,
+    // so only the planes tell the two surfaces apart. Within a pixel of the crease the two planes
+    // predict nearly the same depth, so there (and only there) the blur may mix them.
+    Camera cam;
+    cam.eye = {0, 1.5f, 3};
+    cam.target = {0, 0.5f, -2};
+    cam.width = 67;
+    cam.height = 45;
+    Mesh m = quad({-20, 0, 20}, {20, 0, 20}, {20, 0, -2}, {-20, 0, -2});
+    append_mesh(m, quad({-20, 0, -2}, {20, 0, -2}, {20, 20, -2}, {-20, 20, -2}));
+    const Rendered r = render(m, cam);
+    const auto surface = [&](int x, int y) { return r.g.prim_id.at(x, y) < 2 ? 0 : 1; };
+    // Chebyshev distance from (x, y) to the nearest pixel of the other surface, up to 4.
+    const auto crease_distance = [&](int x, int y) {
+        for (int d = 1; d <= 4; ++d)
+            for (int dy = -d; dy <= d; ++dy)
+                for (int dx = -d; dx <= d; ++dx) {
+                    const int tx = x + dx, ty = y + dy;
+                    if (tx >= 0 && ty >= 0 && tx < cam.width && ty < cam.height &&
+                        surface(tx, ty) != surface(x, y))
+                        return d;
+                }
+        return 5;
+    };
+    FloatPlane by_surface(cam.width, cam.height, 1.0f), noisy(cam.width, cam.height, 1.0f);
+    size_t floor_pixels = 0, wall_pixels = 0;
+    for (int y = 0; y < cam.height; ++y)
+        for (int x = 0; x < cam.width; ++x) {
+            by_surface.at(x, y) = surface(x, y) == 0 ? 0.25f : 0.75f;
+            // Noise on the floor only: the blur must average it there.
+            noisy.at(x, y) = surface(x, y) == 0 ? ((x + y) % 2 ? 0.2f : 0.3f) : 0.75f;
+            (surface(x, y) == 0 ? floor_pixels : wall_pixels)++;
+        }
+    REQUIRE(floor_pixels > 500);
+    REQUIRE(wall_pixels > 500);
+    for (SimdPath k : supported_paths()) {
+        SsaoParams p = params_with(0.3f);
+        p.blur.mode = BlurMode::plane;
+        p.blur.size = 7;
+        const FloatPlane kept = blur_ao(by_surface, r.g, r.proj, p, k, 2);
+        p.blur.size = 3;
+        const FloatPlane smoothed = blur_ao(noisy, r.g, r.proj, p, k, 2);
+        p.blur.mode = BlurMode::depth;
+        p.blur.size = 7;
+        const FloatPlane depth_blurred = blur_ao(by_surface, r.g, r.proj, p, k, 2);
+        size_t far_mixed = 0, depth_far_mixed = 0, interior = 0, flat = 0;
+        for (int y = 1; y + 1 < cam.height; ++y)
+            for (int x = 1; x + 1 < cam.width; ++x) {
+                const int d = crease_distance(x, y);
+                far_mixed += d >= 2 && kept.at(x, y) != by_surface.at(x, y);
+                depth_far_mixed += d >= 2 && depth_blurred.at(x, y) != by_surface.at(x, y);
+                if (surface(x, y) != 0 || d < 2) continue;
+                ++interior; // the mean of 4 and 5 of 0.2 and 0.3
+                flat += std::fabs(smoothed.at(x, y) - 0.25f) <= 0.0056f;
+            }
+        INFO(to_string(k));
+        CHECK(far_mixed == 0);
+        CHECK(depth_far_mixed > 0); // the depth-aware blur does cross: the test tells them apart
+        REQUIRE(interior > 300);
+        CHECK(flat == interior);
+    }
 }
 
 uint32_t float_bits(float f) {
@@ -370,8 +434,12 @@ TEST_CASE("ssao: every SIMD path and thread count gives the scalar bits on every
                 const FloatPlane ref_depth = blur_ao(ref, r.g, r.proj, pb, SimdPath::scalar, 1);
                 pb.blur.mode = BlurMode::box;
                 const FloatPlane ref_box = blur_ao(ref, r.g, r.proj, pb, SimdPath::scalar, 1);
+                pb.blur.mode = BlurMode::plane;
+                pb.blur.size = hemisphere ? 3 : 5;
+                const FloatPlane ref_plane = blur_ao(ref, r.g, r.proj, pb, SimdPath::scalar, 1);
+                pb.blur.size = p.blur.size;
                 const uint64_t h = hash_plane(ref), hd = hash_plane(ref_depth),
-                               hb = hash_plane(ref_box);
+                               hb = hash_plane(ref_box), hp = hash_plane(ref_plane);
                 for (SimdPath k : paths)
                     for (int threads : {1, 2, 3, 8}) {
                         if (k == SimdPath::scalar && threads == 1) continue;
@@ -386,6 +454,10 @@ TEST_CASE("ssao: every SIMD path and thread count gives the scalar bits on every
                         CHECK(hash_plane(blur_ao(ao, r.g, r.proj, pb, k, threads)) == hd);
                         pb.blur.mode = BlurMode::box;
                         CHECK(hash_plane(blur_ao(ao, r.g, r.proj, pb, k, threads)) == hb);
+                        pb.blur.mode = BlurMode::plane;
+                        pb.blur.size = hemisphere ? 3 : 5;
+                        CHECK(hash_plane(blur_ao(ao, r.g, r.proj, pb, k, threads)) == hp);
+                        pb.blur.size = p.blur.size;
                     }
             }
         }

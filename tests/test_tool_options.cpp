@@ -38,24 +38,33 @@ bool same_params(const SsaoParams& a, const SsaoParams& b) {
     const auto& [b_samples, b_noise, b_seed, b_hemisphere] = b_sampling;
     const auto& [a_slices, a_steps, a_spacing, a_hseed] = a_horizon;
     const auto& [b_slices, b_steps, b_spacing, b_hseed] = b_horizon;
-    const auto& [a_mode, a_size, a_tolerance] = a_blur;
-    const auto& [b_mode, b_size, b_tolerance] = b_blur;
+    const auto& [a_mode, a_size, a_tolerance, a_plane_tolerance] = a_blur;
+    const auto& [b_mode, b_size, b_tolerance, b_plane_tolerance] = b_blur;
     return a_method == b_method && a_radius == b_radius && a_bias == b_bias &&
            a_falloff == b_falloff && a_samples == b_samples && a_noise == b_noise &&
            a_seed == b_seed && a_hemisphere == b_hemisphere && a_mode == b_mode &&
            a_size == b_size && a_tolerance == b_tolerance && a_slices == b_slices &&
-           a_steps == b_steps && a_spacing == b_spacing && a_hseed == b_hseed;
+           a_steps == b_steps && a_spacing == b_spacing && a_hseed == b_hseed &&
+           a_plane_tolerance == b_plane_tolerance;
 }
 
-// The 15 fields of SsaoParams, as validate() names them.
-const std::set<std::string> kFields = {"method",         "radius",
-                                       "bias",           "falloff_power",
-                                       "samples",        "noise_size",
-                                       "seed",           "hemisphere",
-                                       "horizon_slices", "horizon_steps",
-                                       "horizon_spacing_power", "horizon_seed",
-                                       "blur",           "blur_size",
-                                       "blur_depth_tolerance"};
+// The 16 fields of SsaoParams, as validate() names them.
+const std::set<std::string> kFields = {"method",
+                                       "radius",
+                                       "bias",
+                                       "falloff_power",
+                                       "samples",
+                                       "noise_size",
+                                       "seed",
+                                       "hemisphere",
+                                       "horizon_slices",
+                                       "horizon_steps",
+                                       "horizon_spacing_power",
+                                       "horizon_seed",
+                                       "blur",
+                                       "blur_size",
+                                       "blur_depth_tolerance",
+                                       "blur_plane_tolerance"};
 
 const AoOption& row_of(const std::string& flag) {
     for (const AoOption& r : ssao::options::ao_option_table())
@@ -230,7 +239,7 @@ TEST_CASE("options: the ranges are validate()'s, to the last value of the type",
     CHECK(row_of("--radius").range == "0 < R <= 1e+30");
     CHECK(row_of("--bias").range == "0 <= B < 1");
     CHECK(row_of("--samples").range == "1..4096");
-    CHECK(row_of("--blur").range == "none|box|depth");
+    CHECK(row_of("--blur").range == "none|box|depth|plane");
     // Not numbers of the type, or not finite.
     for (const char* v : {"nan", "inf", "-inf", "1e39", "0x1p-3", " 0.5", "0.5 ", "+0.5"})
         CHECK_FALSE(row_of("--bias").check(v).empty());
@@ -269,13 +278,15 @@ TEST_CASE("options: a command line sets every field, and only the fields it name
                                            "--blur-size",
                                            "6",
                                            "--blur-tolerance",
-                                           "0.1"});
+                                           "0.1",
+                                           "--blur-plane-tolerance",
+                                           "0.004"});
     SsaoParams expected;
     expected.method = ssao::AoMethod::seed;
     expected.occlusion = {0.25f, 0.125f, 3};
     expected.sampling = {24, 5, 18446744073709551615u, false};
     expected.horizon = {3, 12, 1, 7};
-    expected.blur = {ssao::BlurMode::depth, 6, 0.1f};
+    expected.blur = {ssao::BlurMode::depth, 6, 0.1f, 0.004f};
     CHECK(same_params(o.params, expected));
     CHECK(o.given == kFields);
     ssao::Mesh mesh = ssao::builtin_mesh("box");

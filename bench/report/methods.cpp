@@ -23,22 +23,23 @@ std::vector<MethodConfig> method_configs() {
         SsaoParams p; // the seed method at its default preset
         c.push_back({"seed 8, box", p});
     }
-    // Slices x steps, step spacing, and the blur (mode, footprint side).
+    // Slices x steps, step spacing, and the blur (mode, footprint side, plane tolerance).
     struct Variant {
         int slices, steps, power;
         BlurMode blur;
         int blur_size;
+        float plane_tolerance;
     };
+    const float t = BlurParams{}.plane_tolerance;
     const Variant variants[] = {
-        {1, 8, 2, BlurMode::box, 4},    {2, 4, 1, BlurMode::box, 4},
-        {2, 4, 2, BlurMode::box, 4},    {2, 8, 1, BlurMode::none, 0},
-        {2, 8, 2, BlurMode::none, 0},   {2, 8, 2, BlurMode::box, 4},
-        {2, 8, 2, BlurMode::depth, 4},  {2, 8, 2, BlurMode::depth, 3},
-        {2, 8, 2, BlurMode::depth, 2},  {3, 8, 2, BlurMode::depth, 2},
-        {3, 8, 2, BlurMode::depth, 3},  {4, 8, 2, BlurMode::none, 0},
-        {4, 8, 2, BlurMode::depth, 2},  {4, 8, 2, BlurMode::depth, 3},
-        {2, 12, 2, BlurMode::depth, 2}, {2, 16, 2, BlurMode::depth, 2},
-        {4, 16, 2, BlurMode::none, 0},  {8, 8, 2, BlurMode::none, 0},
+        {1, 8, 2, BlurMode::plane, 3, t},       {1, 16, 2, BlurMode::plane, 3, t},
+        {2, 8, 2, BlurMode::plane, 3, t},       {2, 12, 2, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::none, 0, t},       {2, 16, 2, BlurMode::depth, 3, t},
+        {2, 16, 2, BlurMode::plane, 3, 0.002f}, {2, 16, 2, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::plane, 3, 0.005f}, {2, 16, 1, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::plane, 5, t},      {3, 12, 2, BlurMode::plane, 3, t},
+        {3, 16, 2, BlurMode::plane, 3, t},      {4, 16, 2, BlurMode::none, 0, t},
+        {4, 16, 2, BlurMode::plane, 3, t},
     };
     for (const Variant& v : variants) {
         SsaoParams p;
@@ -48,11 +49,15 @@ std::vector<MethodConfig> method_configs() {
         p.horizon.spacing_power = v.power;
         p.blur.mode = v.blur;
         p.blur.size = v.blur_size;
-        c.push_back({v.blur == BlurMode::none
-                         ? fmt("horizon %dx%d spacing^%d, no blur", v.slices, v.steps, v.power)
-                         : fmt("horizon %dx%d spacing^%d, %s blur %d", v.slices, v.steps, v.power,
-                               to_string(v.blur), v.blur_size),
-                     p});
+        p.blur.plane_tolerance = v.plane_tolerance;
+        std::string name = fmt("horizon %dx%d spacing^%d, ", v.slices, v.steps, v.power);
+        if (v.blur == BlurMode::none)
+            name += "no blur";
+        else if (v.blur == BlurMode::plane)
+            name += fmt("plane blur %d tolerance %g", v.blur_size, double(v.plane_tolerance));
+        else
+            name += fmt("%s blur %d", to_string(v.blur), v.blur_size);
+        c.push_back({name, p});
     }
     SsaoParams limit;
     limit.method = AoMethod::horizon;
@@ -60,6 +65,10 @@ std::vector<MethodConfig> method_configs() {
     limit.horizon.steps = 32;
     limit.blur.mode = BlurMode::none;
     c.push_back({"screen-space limit (horizon 32x32, no blur)", limit});
+    // The plane-aware blur's own cost: the limit blurred.
+    limit.blur.mode = BlurMode::plane;
+    limit.blur.size = 3;
+    c.push_back({"screen-space limit, plane blur 3", limit});
     return c;
 }
 

@@ -63,4 +63,34 @@ void blur_v_reference(const BlurJob& j, int y0, int y1) {
     }
 }
 
+float plane_blur_pixel_reference(const PlaneBlurJob& j, int x, int y) {
+    const size_t at = size_t(y) * j.stride + size_t(x);
+    const float rd = j.rd[at];
+    if (!(rd > 0.0f)) return j.in[at]; // background
+    const float sx = j.slope_x[at], sy = j.slope_y[at];
+    const float limit = j.tolerance * rd;
+    float sum = 0.0f, weight = 0.0f;
+    for (int dy = j.lo; dy <= j.hi; ++dy) {
+        const int ty = y + dy;
+        if (ty < 0 || ty >= j.height) continue;
+        for (int dx = j.lo; dx <= j.hi; ++dx) {
+            const int tx = x + dx;
+            if (tx < 0 || tx >= j.width) continue;
+            const size_t t_at = size_t(ty) * j.stride + size_t(tx);
+            const float on_plane = (rd + sx * float(dx)) + sy * float(dy);
+            // The centre passes (its difference is 0), so weight >= 1.
+            const bool mixed = j.rd[t_at] > 0.0f && std::fabs(j.rd[t_at] - on_plane) <= limit;
+            sum = sum + (mixed ? j.in[t_at] : 0.0f);
+            weight = weight + (mixed ? 1.0f : 0.0f);
+        }
+    }
+    return sum / weight;
+}
+
+void blur_plane_reference(const PlaneBlurJob& j, int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < j.width; ++x)
+            j.out[size_t(y) * j.stride + size_t(x)] = plane_blur_pixel_reference(j, x, y);
+}
+
 } // namespace ssao::detail

@@ -106,5 +106,50 @@ void blur_v(const BlurJob& j, int y0, int y1) {
     j.depth_aware ? Blur<true>::rows_v(j, y0, y1) : Blur<false>::rows_v(j, y0, y1);
 }
 
+// The plane-aware blur, tap for tap as plane_blur_pixel_reference. Groups whose footprint leaves
+// the image on the left, or the rows' allocation on the right, take the reference per pixel (the
+// same operations, so the same bits); elsewhere columns past the width are masked off (their rd
+// is the padding's 0, and the column test covers taps beyond it).
+void blur_plane(const PlaneBlurJob& j, int y0, int y1) {
+    const F zero = L::zero(), one = L::set1(1.0f);
+    for (int y = y0; y < y1; ++y) {
+        for (int x = 0; x < j.width; x += L::kWidth) {
+            const size_t at = size_t(y) * j.stride + size_t(x);
+            if (x + j.lo < 0 || size_t(x + j.hi + L::kWidth) > j.stride) {
+                for (int i = 0; i < L::kWidth && x + i < j.width; ++i)
+                    j.out[at + size_t(i)] = plane_blur_pixel_reference(j, x + i, y);
+                continue;
+            }
+            const F rd = L::load(j.rd + at), centre_in = L::load(j.in + at);
+            const M foreground = L::gt(rd, zero);
+            if (!L::any(foreground)) {
+                L::store(j.out + at, centre_in);
+                continue;
+            }
+            const F sx = L::load(j.slope_x + at), sy = L::load(j.slope_y + at);
+            const F limit = L::mul(L::set1(j.tolerance), rd);
+            const F columns = L::add(L::set1(float(x)), L::iota());
+            F sum = zero, weight = zero;
+            for (int dy = j.lo; dy <= j.hi; ++dy) {
+                const int ty = y + dy;
+                if (ty < 0 || ty >= j.height) continue;
+                for (int dx = j.lo; dx <= j.hi; ++dx) {
+                    const size_t t_at = size_t(ty) * j.stride + size_t(x + dx);
+                    const F on_plane = L::add(L::add(rd, L::mul(sx, L::set1(float(dx)))),
+                                              L::mul(sy, L::set1(float(dy))));
+                    const F tap_rd = L::load(j.rd + t_at);
+                    const M inside =
+                        L::lt(L::add(columns, L::set1(float(dx))), L::set1(float(j.width)));
+                    const M mixed = L::mand(L::mand(inside, L::gt(tap_rd, zero)),
+                                            L::le(L::abs(L::sub(tap_rd, on_plane)), limit));
+                    sum = L::add(sum, L::select(mixed, L::load(j.in + t_at), zero));
+                    weight = L::add(weight, L::select(mixed, one, zero));
+                }
+            }
+            L::store(j.out + at, L::select(foreground, L::div(sum, weight), centre_in));
+        }
+    }
+}
+
 } // namespace
 } // namespace ssao::detail

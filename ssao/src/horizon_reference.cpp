@@ -75,10 +75,18 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
 
     // The radius projected to the screen at F's distance, in pixels.
     const float radius_px = j.radius * j.half_height_p11 / dist;
-    const uint32_t hash_slice = pixel_hash(uint32_t(x), uint32_t(y), j.seed);
-    const uint32_t hash_step = pixel_hash(uint32_t(x), uint32_t(y), j.seed ^ 0x5bd1e995u);
-    const float xi_slice = float(hash_slice >> 8) * 0x1.0p-24f;
-    const float xi_step = float(hash_step >> 8) * 0x1.0p-24f;
+    // The slice rotation and the step jitter, each stratified over 2x2 pixel blocks: the block's
+    // hash picks a jitter and a permutation of its four cells, and the pixel takes the stratum of
+    // its cell, so any 2x2 block (and so any 3x3 blur footprint) holds four evenly spread rotations
+    // and jitters. Hashed per block, so no tile repeats (no rings).
+    const uint32_t cell = uint32_t(x & 1) + 2u * uint32_t(y & 1);
+    const uint32_t block_slice = pixel_hash(uint32_t(x) >> 1, uint32_t(y) >> 1, j.seed);
+    const uint32_t block_step =
+        pixel_hash(uint32_t(x) >> 1, uint32_t(y) >> 1, j.seed ^ 0x5bd1e995u);
+    const float xi_slice =
+        (float(cell ^ (block_slice & 3u)) + float(block_slice >> 8) * 0x1.0p-24f) * 0.25f;
+    const float xi_step =
+        (float(cell ^ (block_step & 3u)) + float(block_step >> 8) * 0x1.0p-24f) * 0.25f;
     const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
 
     float occluded = 0.0f, total = 0.0f;

@@ -55,6 +55,13 @@ inline I pixel_hash(I x, uint32_t y, uint32_t seed) {
     return h;
 }
 
+// (cell ^ (block & 3) + jitter) / 4: the stratum the block's permutation gives the cell.
+inline F stratum(I cell, I block) {
+    const F jitter = L::mul(L::from_int(L::isrl<8>(block)), L::set1(0x1.0p-24f));
+    const F index = L::from_int(L::ixor(cell, L::iand(block, L::iset1(3))));
+    return L::mul(L::add(index, jitter), L::set1(0.25f));
+}
+
 // What a step needs of its pixel group and of its slice.
 struct PixelFrame {
     Vec3 p, n, v;
@@ -167,10 +174,11 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
 
     const F radius_px = L::div(L::set1(j.radius * j.half_height_p11), dist);
     const I xs = L::iadd(L::iset1(uint32_t(x0)), L::iota_i());
-    const I hash_slice = pixel_hash(xs, uint32_t(y), j.seed);
-    const I hash_step = pixel_hash(xs, uint32_t(y), j.seed ^ 0x5bd1e995u);
-    const F xi_slice = L::mul(L::from_int(L::isrl<8>(hash_slice)), L::set1(0x1.0p-24f));
-    const F xi_step = L::mul(L::from_int(L::isrl<8>(hash_step)), L::set1(0x1.0p-24f));
+    const I cell = L::iadd(L::iand(xs, L::iset1(1)), L::iset1(2u * uint32_t(y & 1)));
+    const I block_slice = pixel_hash(L::isrl<1>(xs), uint32_t(y) >> 1, j.seed);
+    const I block_step = pixel_hash(L::isrl<1>(xs), uint32_t(y) >> 1, j.seed ^ 0x5bd1e995u);
+    const F xi_slice = stratum(cell, block_slice);
+    const F xi_step = stratum(cell, block_step);
     const PixelFrame px{p, n, v, L::add(L::from_int(xs), half), L::set1(float(y) + 0.5f)};
 
     F occluded = zero, total = zero;

@@ -43,19 +43,23 @@ void validate(const SsaoParams& p) {
     if (h.spacing_power < 1 || h.spacing_power > 2)
         bad("horizon_spacing_power", text(h.spacing_power), "1..2");
     const BlurParams& b = p.blur;
-    if (b.mode != BlurMode::none && b.mode != BlurMode::box && b.mode != BlurMode::depth)
-        bad("blur", text(int(b.mode)), "none, box or depth");
+    if (b.mode != BlurMode::none && b.mode != BlurMode::box && b.mode != BlurMode::depth &&
+        b.mode != BlurMode::plane)
+        bad("blur", text(int(b.mode)), "none, box, depth or plane");
     if (b.size < 0 || b.size > 64) bad("blur_size", text(b.size), "0..64");
     if (!std::isfinite(b.depth_tolerance) || !(b.depth_tolerance > 0.0f) ||
         b.depth_tolerance > 1e6f)
         bad("blur_depth_tolerance", text(b.depth_tolerance), "finite, 0 < tolerance <= 1e6");
+    if (!std::isfinite(b.plane_tolerance) || !(b.plane_tolerance > 0.0f) ||
+        b.plane_tolerance > 1e6f)
+        bad("blur_plane_tolerance", text(b.plane_tolerance), "finite, 0 < tolerance <= 1e6");
 }
 
 int blur_footprint(const SsaoParams& p) {
     if (p.blur.size > 0) return p.blur.size;
-    // The horizon method's noise is per pixel, with no period: the seed's 4 x 4 tile is the
-    // default.
-    return p.method == AoMethod::seed ? p.sampling.noise_size : 4;
+    // The horizon method stratifies over 2 x 2 blocks: 3 x 3, the smallest centred footprint
+    // that holds a whole block.
+    return p.method == AoMethod::seed ? p.sampling.noise_size : 3;
 }
 
 const char* to_string(AoMethod method) {
@@ -76,6 +80,8 @@ const char* to_string(BlurMode mode) {
         return "box";
     case BlurMode::depth:
         return "depth";
+    case BlurMode::plane:
+        return "plane";
     }
     return "?";
 }
@@ -87,9 +93,9 @@ AoMethod parse_ao_method(const std::string& text) {
 }
 
 BlurMode parse_blur_mode(const std::string& text) {
-    for (BlurMode m : {BlurMode::none, BlurMode::box, BlurMode::depth})
+    for (BlurMode m : {BlurMode::none, BlurMode::box, BlurMode::depth, BlurMode::plane})
         if (text == to_string(m)) return m;
-    throw Error("unknown blur '" + text + "' (expected none, box or depth)");
+    throw Error("unknown blur '" + text + "' (expected none, box, depth or plane)");
 }
 
 } // namespace ssao

@@ -85,17 +85,35 @@ struct BlurJob {
     float tolerance; // relative eye-distance difference still mixed
 };
 
+// The plane-aware blur, one 2D pass: a tap (dx, dy) in lo..hi of the centre is mixed if it is
+// inside the image, foreground, and its rd is within tolerance * rd of the centre's plane
+// rd + slope_x dx + slope_y dy. Background centres are copied.
+struct PlaneBlurJob {
+    const float* in; // raw AO
+    float* out;
+    size_t stride; // of every plane here
+    int width, height;
+    // rd = 1 / eye distance (0 for background, also in the row padding) and its slopes per pixel
+    // (surface.h).
+    const float *rd, *slope_x, *slope_y;
+    int lo, hi;
+    float tolerance;
+};
+
 // Rows [y0, y1) of raw AO.
 using SeedRowsFn = void (*)(const SeedJob&, int y0, int y1);
 using HorizonRowsFn = void (*)(const HorizonJob&, int y0, int y1);
 // Horizontal pass over rows [y0, y1) from job.in to job.out, vertical pass likewise.
 using BlurRowsFn = void (*)(const BlurJob&, int y0, int y1);
+// Rows [y0, y1) of the plane-aware blur, job.in to job.out (whole images).
+using PlaneBlurRowsFn = void (*)(const PlaneBlurJob&, int y0, int y1);
 
 // Everything one SIMD path runs. Every path's table gives the scalar reference's bits.
 struct PathFunctions {
     SeedRowsFn seed_rows;
     HorizonRowsFn horizon_rows;
     BlurRowsFn blur_h, blur_v;
+    PlaneBlurRowsFn blur_plane;
 };
 extern const PathFunctions kScalarFunctions; // path_scalar.cpp: the references
 extern const PathFunctions kSse41Functions;  // path_sse41.cpp
@@ -107,6 +125,9 @@ void seed_rows_reference(const SeedJob&, int y0, int y1);
 void horizon_rows_reference(const HorizonJob&, int y0, int y1);
 void blur_h_reference(const BlurJob&, int y0, int y1);
 void blur_v_reference(const BlurJob&, int y0, int y1);
+void blur_plane_reference(const PlaneBlurJob&, int y0, int y1);
+// One pixel of it: what the SIMD twins call where a footprint leaves the image on the left.
+float plane_blur_pixel_reference(const PlaneBlurJob&, int x, int y);
 
 // The eye distance -z_eye at NDC depth z: the w of P^-1 (x, y, z, 1) = (., ., -1, (z + P22) / P32)
 // (Projection in view_space.h), as 1 / (z inv_p32 + p22_over_p32). The one place the formula is

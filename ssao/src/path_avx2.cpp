@@ -6,5 +6,5 @@
 #include "seed_simd.inl"
 
 namespace ssao::detail {
-extern const PathFunctions kAvx2Functions = {seed_rows, horizon_rows, blur_h, blur_v};
+extern const PathFunctions kAvx2Functions = {seed_rows, horizon_rows, blur_h, blur_v, blur_plane};
 } // namespace ssao::detail

@@ -10,5 +10,5 @@
 #include "seed_simd.inl"
 
 namespace ssao::detail {
-extern const PathFunctions kAvx512Functions = {seed_rows, horizon_rows, blur_h, blur_v};
+extern const PathFunctions kAvx512Functions = {seed_rows, horizon_rows, blur_h, blur_v, blur_plane};
 } // namespace ssao::detail

@@ -3,5 +3,6 @@
 
 namespace ssao::detail {
 extern const PathFunctions kScalarFunctions = {seed_rows_reference, horizon_rows_reference,
-                                               blur_h_reference, blur_v_reference};
+                                               blur_h_reference, blur_v_reference,
+                                               blur_plane_reference};
 } // namespace ssao::detail

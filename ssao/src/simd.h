@@ -48,6 +48,7 @@ struct Lanes {
     static I iota_i() { return _mm_setr_epi32(0, 1, 2, 3); }
     static I iadd(I a, I b) { return _mm_add_epi32(a, b); }
     static I ixor(I a, I b) { return _mm_xor_si128(a, b); }
+    static I iand(I a, I b) { return _mm_and_si128(a, b); }
     static I imul(I a, I b) { return _mm_mullo_epi32(a, b); }
     template <int n> static I isrl(I a) { return _mm_srli_epi32(a, n); }
     static F from_int(I a) { return _mm_cvtepi32_ps(a); } // exact below 2^24
@@ -106,6 +107,7 @@ struct Lanes {
     static I iota_i() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
     static I iadd(I a, I b) { return _mm256_add_epi32(a, b); }
     static I ixor(I a, I b) { return _mm256_xor_si256(a, b); }
+    static I iand(I a, I b) { return _mm256_and_si256(a, b); }
     static I imul(I a, I b) { return _mm256_mullo_epi32(a, b); }
     template <int n> static I isrl(I a) { return _mm256_srli_epi32(a, n); }
     static F from_int(I a) { return _mm256_cvtepi32_ps(a); }
@@ -175,6 +177,7 @@ struct Lanes {
     }
     static I iadd(I a, I b) { return _mm512_add_epi32(a, b); }
     static I ixor(I a, I b) { return _mm512_xor_si512(a, b); }
+    static I iand(I a, I b) { return _mm512_and_si512(a, b); }
     static I imul(I a, I b) { return _mm512_mullo_epi32(a, b); }
     template <int n> static I isrl(I a) { return _mm512_srli_epi32(a, n); }
     static F from_int(I a) { return _mm512_cvtepi32_ps(a); }

@@ -7,6 +7,7 @@
 
 #include "methods.h"
 #include "ssao/core/parallel.h"
+#include "surface.h"
 
 namespace ssao {
 
@@ -127,6 +128,7 @@ void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
     check_gbuffer(g, "blur_ao");
     if (ao.width() != g.width() || ao.height() != g.height())
         throw Error("blur_ao: AO and G-buffer sizes differ");
+    if (&ao == &out) throw Error("blur_ao: the output must be another plane than the input");
     const int W = g.width(), H = g.height();
     out.resize(W, H);
     if (params.blur.mode == BlurMode::none) {
@@ -137,6 +139,34 @@ void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
     const int size = blur_footprint(params);
     // Even sizes take one more tap on the negative side: offsets -2..1 for the 4x4 noise tile.
     const int lo = -(size / 2), hi = lo + size - 1;
+    if (params.blur.mode == BlurMode::plane) {
+        SsaoWorkspace::PlaneBlurPlanes& pp = ws.plane_blur;
+        pp.rd.resize(W, H);
+        pp.slope_x.resize(W, H);
+        pp.slope_y.resize(W, H);
+        const size_t stride = pp.rd.stride();
+        detail::for_each_surface_row(
+            g, proj, threads, [&](int y, const float* rd, const float* dx, const float* dy) {
+                std::copy(rd, rd + W, pp.rd.row(y));
+                std::fill(pp.rd.row(y) + W, pp.rd.row(y) + stride, 0.0f); // padding: background
+                std::copy(dx, dx + W, pp.slope_x.row(y));
+                std::copy(dy, dy + W, pp.slope_y.row(y));
+            });
+        detail::PlaneBlurJob j{};
+        j.in = ao.data();
+        j.out = out.data();
+        j.stride = stride;
+        j.width = W;
+        j.height = H;
+        j.rd = pp.rd.data();
+        j.slope_x = pp.slope_x.data();
+        j.slope_y = pp.slope_y.data();
+        j.lo = lo;
+        j.hi = hi;
+        j.tolerance = params.blur.plane_tolerance;
+        parallel_chunks(threads, H, 8, [&](int y0, int y1) { k.blur_plane(j, y0, y1); });
+        return;
+    }
 
     // Eye distance -z_eye for the depth test of the depth-aware blur; +inf marks background.
     FloatPlane& distance = ws.eye_distance;

@@ -55,7 +55,7 @@ SsaoParams pin(int samples, float radius, float bias, int falloff_power, int noi
     auto& [p_method, p_occlusion, p_sampling, p_horizon, p_blur] = p;
     auto& [p_radius, p_bias, p_falloff] = p_occlusion;
     auto& [p_samples, p_noise, p_seed, p_hemisphere] = p_sampling;
-    auto& [p_blur_mode, p_blur_size, p_tolerance] = p_blur;
+    auto& [p_blur_mode, p_blur_size, p_tolerance, p_plane_tolerance] = p_blur;
     p_method = AoMethod::seed;
     p_horizon = HorizonSampling{}; // read by the horizon method only
     p_samples = samples;
@@ -68,18 +68,20 @@ SsaoParams pin(int samples, float radius, float bias, int falloff_power, int noi
     p_blur_mode = BlurMode::box;
     p_blur_size = blur_size;
     p_tolerance = blur_depth_tolerance;
+    p_plane_tolerance = 0.003f; // every seed case (the plane-aware buffer's only parameter)
     return p;
 }
 
 // The horizon method's cases: the same structured bindings, the seed method's group at its
 // defaults (it is not read).
 SsaoParams pin_horizon(int slices, int steps, int spacing_power, uint64_t seed, float radius,
-                       float bias, int falloff_power, int blur_size, float blur_depth_tolerance) {
+                       float bias, int falloff_power, int blur_size, float blur_depth_tolerance,
+                       float blur_plane_tolerance) {
     SsaoParams p;
     auto& [p_method, p_occlusion, p_sampling, p_horizon, p_blur] = p;
     auto& [p_radius, p_bias, p_falloff] = p_occlusion;
     auto& [p_slices, p_steps, p_spacing, p_seed] = p_horizon;
-    auto& [p_blur_mode, p_blur_size, p_tolerance] = p_blur;
+    auto& [p_blur_mode, p_blur_size, p_tolerance, p_plane_tolerance] = p_blur;
     p_method = AoMethod::horizon;
     p_sampling = SeedSampling{}; // read by the seed method only
     p_radius = radius;
@@ -92,6 +94,7 @@ SsaoParams pin_horizon(int slices, int steps, int spacing_power, uint64_t seed, 
     p_blur_mode = BlurMode::box;
     p_blur_size = blur_size;
     p_tolerance = blur_depth_tolerance;
+    p_plane_tolerance = blur_plane_tolerance;
     return p;
 }
 
@@ -120,11 +123,11 @@ const std::vector<Case>& all_cases() {
          pin(20, 0.2f, 0.02f, 2, 6, 9, false, 6, 0.05f), true},
         // The horizon method: quadratic and linear spacing, every falloff kind, odd sizes.
         {"horizon_sponza", "shared/meshes/sponza.view", 640, 360,
-         pin_horizon(2, 8, 2, 1, 2.0f, 0.02f, 1, 4, 0.05f), false},
+         pin_horizon(2, 8, 2, 1, 2.0f, 0.02f, 1, 4, 0.05f, 0.003f), false},
         {"horizon_default", "scenes/data/default.scene", 640, 360,
-         pin_horizon(3, 6, 1, 5, 1.0f, 0.02f, 2, 3, 0.05f), false},
+         pin_horizon(3, 6, 1, 5, 1.0f, 0.02f, 2, 3, 0.05f, 0.01f), false},
         {"horizon_box_inside", "tests/golden/views/box_inside.view", 333, 187,
-         pin_horizon(1, 5, 2, 3, 0.2f, 0.0f, 0, 3, 0.1f), true},
+         pin_horizon(1, 5, 2, 3, 0.2f, 0.0f, 0, 0, 0.1f, 0.002f), true},
     };
     return cases;
 }
@@ -148,11 +151,12 @@ std::string params_text(const SsaoParams& p) {
     if (p.method == AoMethod::horizon) {
         std::snprintf(buf, sizeof buf,
                       "method=horizon slices=%d steps=%d spacing_power=%d seed=%llu radius=%.9g "
-                      "bias=%.9g falloff_power=%d blur_size=%d blur_depth_tolerance=%.9g",
+                      "bias=%.9g falloff_power=%d blur_size=%d blur_depth_tolerance=%.9g "
+                      "blur_plane_tolerance=%.9g",
                       p.horizon.slices, p.horizon.steps, p.horizon.spacing_power,
                       (unsigned long long)p.horizon.seed, double(p.occlusion.radius),
                       double(p.occlusion.bias), p.occlusion.falloff_power, p.blur.size,
-                      double(p.blur.depth_tolerance));
+                      double(p.blur.depth_tolerance), double(p.blur.plane_tolerance));
         return buf;
     }
     std::snprintf(buf, sizeof buf,
@@ -191,9 +195,9 @@ struct Buffer {
 struct Render {
     Camera camera;
     Frame frame;
-    FloatPlane ao_depth;
+    FloatPlane ao_depth, ao_plane;
     std::vector<Buffer> buffers() const {
-        std::vector<Buffer> b(6);
+        std::vector<Buffer> b(7);
         b[0].name = "depth", b[0].channels[0] = &frame.gbuffer.depth, b[0].count = 1;
         b[1].name = "normal", b[1].count = 3;
         b[1].channels[0] = &frame.gbuffer.nx, b[1].channels[1] = &frame.gbuffer.ny;
@@ -202,6 +206,7 @@ struct Render {
         b[3].name = "ao_raw", b[3].channels[0] = &frame.ao_raw, b[3].count = 1;
         b[4].name = "ao_box", b[4].channels[0] = &frame.ao, b[4].count = 1;
         b[5].name = "ao_depth", b[5].channels[0] = &ao_depth, b[5].count = 1;
+        b[6].name = "ao_plane", b[6].channels[0] = &ao_plane, b[6].count = 1;
         return b;
     }
 };
@@ -219,6 +224,10 @@ void render_into(const Scene& scene, const Case& c, const Cell& cell, Render& r,
     depth_blur.blur.mode = BlurMode::depth;
     blur_ao(r.frame.ao_raw, r.frame.gbuffer, make_projection(projection_matrix(r.camera)),
             depth_blur, r.frame.path, cell.threads, r.ao_depth, workspace);
+    SsaoParams plane_blur = c.params;
+    plane_blur.blur.mode = BlurMode::plane;
+    blur_ao(r.frame.ao_raw, r.frame.gbuffer, make_projection(projection_matrix(r.camera)),
+            plane_blur, r.frame.path, cell.threads, r.ao_plane, workspace);
 }
 
 Render render(const Scene& scene, const Case& c, const Cell& cell) {
@@ -237,9 +246,9 @@ using Expectations = std::map<std::string, Entry>;
 const char* const kHeader =
     "# Golden expectations of tests/golden/ssao_golden.cpp: for every case its inputs and the\n"
     "# project hash (README, \"hash\") of each raw buffer: depth, normal (x, y, z), prim_id,\n"
-    "# raw AO, AO after the box blur and after the depth-aware blur. Every thread count, SIMD\n"
-    "# path and supported compiler must give exactly these. Written by scripts/update-golden.sh\n"
-    "# (ssao_golden --update); review its diff, never edit by hand.\n";
+    "# raw AO, AO after the box blur, the depth-aware and the plane-aware blur. Every thread\n"
+    "# count, SIMD path and supported compiler must give exactly these. Written by\n"
+    "# scripts/update-golden.sh (ssao_golden --update); review its diff, never edit by hand.\n";
 
 Entry entry_of(const Case& c, const Render& r) {
     Entry e;
@@ -250,8 +259,8 @@ Entry entry_of(const Case& c, const Render& r) {
     return e;
 }
 
-const char* const kKeyOrder[] = {"source",  "size",   "params", "depth",   "normal",
-                                 "prim_id", "ao_raw", "ao_box", "ao_depth"};
+const char* const kKeyOrder[] = {"source",  "size",   "params", "depth",    "normal",
+                                 "prim_id", "ao_raw", "ao_box", "ao_depth", "ao_plane"};
 
 std::string expectations_text(const std::vector<std::pair<std::string, Entry>>& entries) {
     std::string s = kHeader;

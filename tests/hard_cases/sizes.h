@@ -90,11 +90,16 @@ inline Case size_8k() {
     // Planes per pixel, counted from the structures themselves so that the budget follows the
     // code: the G-buffer (depth, nx, ny, nz, prim_id), the frame's two AO planes, and the SSAO
     // workspace that the tool keeps for the whole run (SsaoWorkspace: planes, and the default
-    // seed method's noise rows; the horizon method's planes are allocated only when it runs).
-    static_assert(SsaoParams{}.method == AoMethod::seed, "count the default method's planes");
+    // seed method's noise rows; the horizon method's and the plane-aware blur's planes are
+    // allocated only when they run).
+    static_assert(SsaoParams{}.method == AoMethod::seed &&
+                      SsaoParams{}.blur.mode != BlurMode::plane,
+                  "count the default method's and blur's planes");
     const double gbuffer_planes = double(sizeof(GBuffer)) / sizeof(FloatPlane);
     const double workspace_planes =
-        double(sizeof(SsaoWorkspace) - sizeof(SsaoWorkspace::HorizonPlanes)) / sizeof(FloatPlane);
+        double(sizeof(SsaoWorkspace) - sizeof(SsaoWorkspace::HorizonPlanes) -
+               sizeof(SsaoWorkspace::PlaneBlurPlanes)) /
+        sizeof(FloatPlane);
     const double gbuffer = gbuffer_planes * plane, ao = 2 * plane,
                  workspace = workspace_planes * plane;
     const double exr_staging = 3 * 4.0; // the interleaved copy for the normal EXR (the largest)

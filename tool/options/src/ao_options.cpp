@@ -21,7 +21,7 @@ const char* const kBlur = "Blur";
 
 // The values of --method, in the order the help lists them.
 const AoMethod kMethods[] = {AoMethod::seed, AoMethod::horizon};
-const BlurMode kBlurModes[] = {BlurMode::none, BlurMode::box, BlurMode::depth};
+const BlurMode kBlurModes[] = {BlurMode::none, BlurMode::box, BlurMode::depth, BlurMode::plane};
 
 template <class T> std::pair<std::vector<T>, std::vector<T>> edges_of(const Bounds<T>& b) {
     std::vector<T> in, out;
@@ -152,7 +152,8 @@ std::vector<AoOption> make_table() {
                            Bounds<int>{1, 64}, [](P& p) -> int& { return p.horizon.steps; }));
     t.push_back(number_row("--horizon-spacing", "horizon_spacing_power", kHorizon, "P",
                            "step k of K at R ((k + jitter) / K)^P: 1 uniform, 2 denser near F",
-                           Bounds<int>{1, 2}, [](P& p) -> int& { return p.horizon.spacing_power; }));
+                           Bounds<int>{1, 2},
+                           [](P& p) -> int& { return p.horizon.spacing_power; }));
     t.push_back(number_row("--horizon-seed", "horizon_seed", kHorizon, "S",
                            "seed of the per-pixel slice rotation and step jitter",
                            Bounds<uint64_t>{0, std::numeric_limits<uint64_t>::max()},
@@ -168,6 +169,11 @@ std::vector<AoOption> make_table() {
                            "the centre's",
                            Bounds<float>{0.0f, 1e6f, true, false},
                            [](P& p) -> float& { return p.blur.depth_tolerance; }));
+    t.push_back(number_row("--blur-plane-tolerance", "blur_plane_tolerance", kBlur, "T",
+                           "plane-aware blur: mixes taps whose inverse eye distance is within T "
+                           "times the centre's of the centre's plane extended to them",
+                           Bounds<float>{0.0f, 1e6f, true, false},
+                           [](P& p) -> float& { return p.blur.plane_tolerance; }));
     return t;
 }
 

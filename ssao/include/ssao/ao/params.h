@@ -10,7 +10,7 @@ namespace ssao {
 // The estimators. `seed`: the GLSL shader of the seed text, reproduced exactly. `horizon`: a
 // horizon-based estimator (GTAO family) of the integral the ray-traced reference computes.
 enum class AoMethod { seed, horizon };
-enum class BlurMode { none, box, depth };
+enum class BlurMode { none, box, depth, plane };
 
 // Defaults are documented here and in README.md ("The algorithm"). Golden tests and benchmarks set
 // every field explicitly, so a change of default never changes their expectations.
@@ -60,6 +60,10 @@ struct BlurParams {
     // Depth-aware blur: taps whose eye distance differs from the centre's by more than this
     // fraction of it are not mixed.
     float depth_tolerance = 0.05f;
+    // Plane-aware blur: a tap is mixed only if its inverse eye distance lies within this fraction
+    // of the centre's on the centre's screen-space plane, extended to the tap (so neither depth
+    // edges nor creases are crossed).
+    float plane_tolerance = 0.003f;
 };
 
 struct SsaoParams {

@@ -31,6 +31,10 @@ struct SsaoWorkspace {
     struct HorizonPlanes {
         FloatPlane surface;
     } horizon;
+    // The plane-aware blur's inverse eye distance and its slopes per pixel.
+    struct PlaneBlurPlanes {
+        FloatPlane rd, slope_x, slope_y;
+    } plane_blur;
 };
 void compute_ao(const GBuffer& gbuffer, const Projection& projection, const SsaoParams& params,
                 SimdPath path, int threads, FloatPlane& out, SsaoWorkspace& workspace);

@@ -18,7 +18,8 @@ endif()
 # The shipped shader files, embedded at build time: what the harness and its tests run is exactly
 # what ssao/glsl holds, and the binaries need no path to the source tree.
 set(SSAO_GLSL_DIR ${PROJECT_SOURCE_DIR}/ssao/glsl)
-set(SSAO_GLSL_FILES gbuffer.vert gbuffer_flat.geom gbuffer.frag fullscreen.vert ssao.frag blur.frag)
+set(SSAO_GLSL_FILES gbuffer.vert gbuffer_flat.geom gbuffer.frag fullscreen.vert ssao.frag
+                     horizon_surface.frag horizon.frag blur.frag)
 list(TRANSFORM SSAO_GLSL_FILES PREPEND ${SSAO_GLSL_DIR}/ OUTPUT_VARIABLE SSAO_GLSL_PATHS)
 set(SSAO_GLSL_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 add_custom_command(

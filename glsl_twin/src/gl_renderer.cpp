@@ -15,15 +15,6 @@ namespace ssao::glsl {
 
 namespace {
 
-// The GLSL shaders implement the seed method only; another method is refused, never rendered as
-// the seed's.
-void check_method(const SsaoParams& params) {
-    validate(params);
-    if (params.method != AoMethod::seed)
-        throw Error(std::string("GLSL twin: method '") + to_string(params.method) +
-                    "' has no GLSL shader (only seed)");
-}
-
 double now_ms() {
     using namespace std::chrono;
     return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
@@ -32,8 +23,8 @@ double now_ms() {
 // The render targets of one image size.
 struct Targets {
     int width = 0, height = 0;
-    Texture depth, normal, prim_id, ao_raw, ao_tmp, ao;
-    Framebuffer gbuffer, ao_raw_fb, ao_tmp_fb, ao_fb;
+    Texture depth, normal, prim_id, surface, ao_raw, ao_tmp, ao;
+    Framebuffer gbuffer, surface_fb, ao_raw_fb, ao_tmp_fb, ao_fb;
 };
 
 // What the SSAO and blur passes read and write, whoever produced their input.
@@ -47,6 +38,9 @@ void set_uniform(GLuint program, const char* name, float v) {
 }
 void set_uniform(GLuint program, const char* name, int v) {
     glProgramUniform1i(program, glGetUniformLocation(program, name), v);
+}
+void set_uniform(GLuint program, const char* name, uint32_t v) {
+    glProgramUniform1ui(program, glGetUniformLocation(program, name), v);
 }
 void set_uniform(GLuint program, const char* name, const glm::mat4& m) {
     glProgramUniformMatrix4fv(program, glGetUniformLocation(program, name), 1, GL_FALSE, &m[0][0]);
@@ -74,7 +68,7 @@ void read_plane(GLuint framebuffer, GLenum attachment, GLenum format, GLenum typ
 
 struct GlRenderer::State {
     int max_size = 0;
-    Program gbuffer_smooth, gbuffer_flat, blur;
+    Program gbuffer_smooth, gbuffer_flat, horizon_surface, horizon, blur;
     std::map<int, Program> ssao; // by sample count: SSAO_SAMPLES sizes the kernel block
     VertexArray mesh_vao, empty_vao;
     Buffer positions, normals, indices;
@@ -103,10 +97,12 @@ struct GlRenderer::State {
         t.depth = make_texture(GL_DEPTH_COMPONENT32F, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
         t.normal = make_texture(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, nullptr);
         t.prim_id = make_texture(GL_R32UI, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+        t.surface = make_texture(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, nullptr);
         t.ao_raw = make_texture(GL_R32F, w, h, GL_RED, GL_FLOAT, nullptr);
         t.ao_tmp = make_texture(GL_R32F, w, h, GL_RED, GL_FLOAT, nullptr);
         t.ao = make_texture(GL_R32F, w, h, GL_RED, GL_FLOAT, nullptr);
         t.gbuffer = make_framebuffer({t.normal.get(), t.prim_id.get()}, t.depth.get(), "G-buffer");
+        t.surface_fb = make_framebuffer({t.surface.get()}, 0, "horizon surface");
         t.ao_raw_fb = make_framebuffer({t.ao_raw.get()}, 0, "raw AO");
         t.ao_tmp_fb = make_framebuffer({t.ao_tmp.get()}, 0, "blur temporary");
         t.ao_fb = make_framebuffer({t.ao.get()}, 0, "blurred AO");
@@ -122,8 +118,8 @@ struct GlRenderer::State {
 
     // Kernel and noise from our C++, so both sides use the same numbers.
     void upload_sampling(const SsaoParams& params) {
-        const std::vector<glm::vec3> k =
-            make_sample_kernel(params.sampling.samples, params.sampling.hemisphere, params.sampling.seed);
+        const std::vector<glm::vec3> k = make_sample_kernel(
+            params.sampling.samples, params.sampling.hemisphere, params.sampling.seed);
         std::vector<glm::vec4> block; // std140: a vec4 per array element
         for (const glm::vec3& v : k) block.emplace_back(v, 0.0f);
         GLuint name = 0;
@@ -132,12 +128,12 @@ struct GlRenderer::State {
         glBindBuffer(GL_UNIFORM_BUFFER, name);
         glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.size() * sizeof(glm::vec4)), block.data(),
                      GL_STATIC_DRAW);
-        const std::vector<glm::vec3> n =
-            make_noise_texture(params.sampling.noise_size, params.sampling.hemisphere, params.sampling.seed);
+        const std::vector<glm::vec3> n = make_noise_texture(
+            params.sampling.noise_size, params.sampling.hemisphere, params.sampling.seed);
         std::vector<glm::vec4> texels; // row-major, row 0 at the bottom: glTexImage2D's order
         for (const glm::vec3& v : n) texels.emplace_back(v, 0.0f);
-        noise = make_texture(GL_RGBA32F, params.sampling.noise_size, params.sampling.noise_size, GL_RGBA, GL_FLOAT,
-                             texels.data());
+        noise = make_texture(GL_RGBA32F, params.sampling.noise_size, params.sampling.noise_size,
+                             GL_RGBA, GL_FLOAT, texels.data());
         check_gl("uploading the kernel and noise");
     }
 
@@ -199,12 +195,63 @@ struct GlRenderer::State {
         check_gl("SSAO pass");
     }
 
+    // The horizon method: the surface pre-pass into t.surface, then the AO pass reading it. The
+    // uniforms are run_horizon_method's HorizonJob fields, derived in float on the host as there.
+    void horizon_passes(const PassIo& in, const Projection& p, const SsaoParams& params) {
+        const GLuint surface = horizon_surface.get();
+        set_uniform(surface, "u_inv_p32", p.inv_p32);
+        set_uniform(surface, "u_p22_over_p32", p.p22_over_p32);
+        bind_texture(0, in.depth);
+        fullscreen(surface, t.surface_fb.get(), in.width, in.height);
+        check_gl("horizon surface pass");
+
+        const GLuint program = horizon.get();
+        const OcclusionParams& op = params.occlusion;
+        const HorizonSampling& hp = params.horizon;
+        const float w = float(in.width), h = float(in.height);
+        set_uniform(program, "u_inv_p00", p.inv_p00);
+        set_uniform(program, "u_inv_p11", p.inv_p11);
+        set_uniform(program, "u_inv_p32", p.inv_p32);
+        set_uniform(program, "u_p22_over_p32", p.p22_over_p32);
+        glProgramUniform2f(program, glGetUniformLocation(program, "u_half_size_p"),
+                           w * p.p00 * 0.5f, h * p.p11 * 0.5f);
+        glProgramUniform2f(program, glGetUniformLocation(program, "u_two_over_size"), 2.0f / w,
+                           2.0f / h);
+        set_uniform(program, "u_radius", op.radius);
+        set_uniform(program, "u_inv_radius", 1.0f / op.radius);
+        set_uniform(program, "u_radius2", op.radius * op.radius);
+        set_uniform(program, "u_bias_eye", op.bias * op.radius);
+        set_uniform(program, "u_falloff_power", op.falloff_power);
+        set_uniform(program, "u_slices", hp.slices);
+        set_uniform(program, "u_steps", hp.steps);
+        set_uniform(program, "u_inv_steps", 1.0f / float(hp.steps));
+        set_uniform(program, "u_quadratic_spacing", hp.spacing_power == 2 ? 1 : 0);
+        set_uniform(program, "u_seed", uint32_t(hp.seed) ^ uint32_t(hp.seed >> 32));
+        bind_texture(0, in.depth);
+        bind_texture(1, t.surface.get());
+        fullscreen(program, t.ao_raw_fb.get(), in.width, in.height);
+        check_gl("horizon pass");
+    }
+
+    // The raw AO of params.method into t.ao_raw.
+    void ao_passes(const PassIo& in, const Projection& p, const SsaoParams& params) {
+        switch (params.method) {
+        case AoMethod::seed:
+            ssao_pass(in, p, params);
+            return;
+        case AoMethod::horizon:
+            horizon_passes(in, p, params);
+            return;
+        }
+        throw Error("GLSL twin: unknown AO method");
+    }
+
     // Horizontal then vertical, from `ao_in` into t.ao (through t.ao_tmp).
     void blur_passes(GLuint ao_in, const PassIo& in, const Projection& p,
                      const SsaoParams& params) {
         const GLuint program = blur.get();
         // The footprint of blur_ao: even sizes take one more tap on the negative side.
-        const int size = params.blur.size > 0 ? params.blur.size : params.sampling.noise_size;
+        const int size = blur_footprint(params);
         const int lo = -(size / 2), hi = lo + size - 1;
         set_uniform(program, "u_lo", lo);
         set_uniform(program, "u_hi", hi);
@@ -226,15 +273,17 @@ struct GlRenderer::State {
     Projection prepare(const Camera& camera, const SsaoParams& params, glm::mat4& view,
                        glm::mat4& projection) {
         validate_camera(camera);
-        check_method(params);
+        validate(params);
         if (!has_mesh) throw Error("GLSL twin: render before set_mesh");
         check_size(camera.width, camera.height);
         view = view_matrix(camera);
         projection = projection_matrix(camera);
         const Projection p = make_projection(projection);
         ensure_targets(camera.width, camera.height);
-        upload_sampling(params);
-        ssao_program(params.sampling.samples); // compiled outside the timed passes
+        if (params.method == AoMethod::seed) {
+            upload_sampling(params);
+            ssao_program(params.sampling.samples); // compiled outside the timed passes
+        }
         return p;
     }
 
@@ -247,7 +296,7 @@ struct GlRenderer::State {
         gbuffer_pass(view, projection);
         glFinish();
         const double t1 = now_ms();
-        ssao_pass(io, p, params);
+        ao_passes(io, p, params);
         glFinish();
         const double t2 = now_ms();
         if (params.blur.mode != BlurMode::none) blur_passes(t.ao_raw.get(), io, p, params);
@@ -291,6 +340,11 @@ GlRenderer::GlRenderer(const GlContext& context) : s_(std::make_unique<State>())
          {GL_GEOMETRY_SHADER, shaders::gbuffer_flat_geom, "gbuffer_flat.geom"},
          {GL_FRAGMENT_SHADER, with_defines(shaders::gbuffer_frag, {"SSAO_FLAT_NORMALS 1"}),
           "gbuffer.frag"}});
+    s_->horizon_surface = build_program(
+        {{GL_VERTEX_SHADER, shaders::fullscreen_vert, "fullscreen.vert"},
+         {GL_FRAGMENT_SHADER, shaders::horizon_surface_frag, "horizon_surface.frag"}});
+    s_->horizon = build_program({{GL_VERTEX_SHADER, shaders::fullscreen_vert, "fullscreen.vert"},
+                                 {GL_FRAGMENT_SHADER, shaders::horizon_frag, "horizon.frag"}});
     s_->blur = build_program({{GL_VERTEX_SHADER, shaders::fullscreen_vert, "fullscreen.vert"},
                               {GL_FRAGMENT_SHADER, shaders::blur_frag, "blur.frag"}});
     GLuint vao[2] = {0, 0};
@@ -400,12 +454,12 @@ GlTimings GlRenderer::render_timed(const Camera& camera, const SsaoParams& param
 
 FloatPlane GlRenderer::compute_ao(const GBuffer& g, const Projection& p, const SsaoParams& params) {
     State& s = *s_;
-    check_method(params);
+    validate(params);
     Texture depth, normal;
     s.upload_gbuffer(g, depth, normal);
     s.ensure_targets(g.width(), g.height());
-    s.upload_sampling(params);
-    s.ssao_pass({depth.get(), normal.get(), g.width(), g.height()}, p, params);
+    if (params.method == AoMethod::seed) s.upload_sampling(params);
+    s.ao_passes({depth.get(), normal.get(), g.width(), g.height()}, p, params);
     FloatPlane out(g.width(), g.height());
     read_plane(s.t.ao_raw_fb.get(), GL_COLOR_ATTACHMENT0, GL_RED, GL_FLOAT, out);
     return out;

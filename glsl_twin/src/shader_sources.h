@@ -7,5 +7,7 @@ extern const char* const gbuffer_flat_geom;
 extern const char* const gbuffer_frag;
 extern const char* const fullscreen_vert;
 extern const char* const ssao_frag;
+extern const char* const horizon_surface_frag;
+extern const char* const horizon_frag;
 extern const char* const blur_frag;
 } // namespace ssao::glsl::shaders

@@ -148,8 +148,10 @@ TEST_CASE("glsl: bad input is a clear error", "[glsl]") {
     p.sampling.samples = 0;
     CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("samples"));
     p.sampling.samples = 16;
-    p.method = AoMethod::horizon; // no GLSL shader: refused, not rendered as the seed's
-    CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("no GLSL shader"));
+    p.method = AoMethod::horizon; // the horizon method's own parameters are validated too
+    p.horizon.slices = 0;
+    CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("horizon_slices"));
+    p.horizon.slices = 2;
     p.method = AoMethod::seed;
 
     GBuffer g;

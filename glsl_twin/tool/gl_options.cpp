@@ -21,4 +21,12 @@ SsaoParams frame_params(const Scene& scene, const FrameOptions& o) {
     return o.ao.for_scene(scene.mesh);
 }
 
+std::string sampling_text(const SsaoParams& p) {
+    if (p.method == AoMethod::seed)
+        return std::string("seed, ") + std::to_string(p.sampling.samples) + " samples";
+    return std::string("horizon, ") + std::to_string(p.horizon.slices) + " slices x " +
+           std::to_string(p.horizon.steps) + " steps, " +
+           (p.horizon.spacing_power == 2 ? "quadratic" : "linear") + " spacing";
+}
+
 } // namespace ssao::glsl::cli

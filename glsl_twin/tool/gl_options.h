@@ -2,6 +2,8 @@
 // table of ssao/options/ao_options.h), so one command line means the same frame on both sides.
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "ssao/options/ao_options.h"
@@ -21,5 +23,9 @@ void add_frame_options(CLI::App& app, FrameOptions& o);
 // `ssao render` (3% of the bounding-box diagonal) unless one was given; both validated.
 Camera frame_camera(const Scene& scene, const FrameOptions& o);
 SsaoParams frame_params(const Scene& scene, const FrameOptions& o);
+
+// The method and its sampling in words: "seed, 16 samples", "horizon, 2 slices x 8 steps,
+// quadratic spacing".
+std::string sampling_text(const SsaoParams& params);
 
 } // namespace ssao::glsl::cli

@@ -83,11 +83,12 @@ int render_command(int argc, char** argv) {
     io::write_exr(prefix + ".ao_raw.exr", ao_raw, 1);
     io::write_exr(prefix + ".ao.exr", ao, 1);
     io::write_png_grey(prefix + ".ao.png", f.ao);
-    std::printf("%s: %dx%d, %zu triangles, %d samples, radius %g, blur %s\n", o.file.c_str(),
-                camera.width, camera.height, scene.mesh.triangle_count(), params.sampling.samples,
-                params.occlusion.radius, to_string(params.blur.mode));
+    std::printf("%s: %dx%d, %zu triangles, method %s, radius %g, blur %s\n", o.file.c_str(),
+                camera.width, camera.height, scene.mesh.triangle_count(),
+                sampling_text(params).c_str(), params.occlusion.radius,
+                to_string(params.blur.mode));
     std::printf(
-        "median of %d (first run includes shader compilation): G-buffer %.2f ms, ssao %.2f ms, "
+        "median of %d (first run includes shader compilation): G-buffer %.2f ms, AO %.2f ms, "
         "blur %.2f ms, total %.2f ms\n",
         o.repeat, median(g), median(s), median(b), median(t));
     std::printf("wrote %s.{depth,normal,ao_raw,ao}.exr and %s.ao.png\n", prefix.c_str(),

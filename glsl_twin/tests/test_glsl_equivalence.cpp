@@ -3,6 +3,7 @@
 // llvmpipe builds (see TwinBounds for each figure and its margin).
 #include <catch2/catch.hpp>
 
+#include <string>
 #include <vector>
 
 #include "ssao/glsl_twin/measure.h"
@@ -35,6 +36,22 @@ struct TwinBounds {
     double ao_p999 = 1.5e-2;           // 3.7e-3, sponza (blurred)
     double ao_mean = 1.5e-4;           // 3.5e-5, sponza (blurred)
 };
+
+// The horizon method reads only depth: its normal is made from the differences of neighbouring
+// inverse distances, so the ulps by which llvmpipe's depth differs move every pixel's AO a
+// little (more than half the pixels differ, against a few per cent for the seed), and a slope
+// choice or a horizon that one ulp flips moves it more. Its AO figures, about 4x the worst
+// measured (sponza: 1280x720 at the defaults, 640x360 binary with the depth-aware blur); the
+// G-buffer's are the seed's.
+TwinBounds horizon_bounds() {
+    TwinBounds b;
+    b.ao_raw_p999 = 0.04; // 9.5e-3, sponza 1280x720
+    b.ao_raw_mean = 9e-4; // 2.2e-4, sponza 1280x720
+    b.ao_max = 0.13;      // 0.034, sponza 640x360 binary, depth-aware blur
+    b.ao_p999 = 0.016;    // 3.9e-3, sponza 1280x720
+    b.ao_mean = 4e-4;     // 9.6e-5, sponza 1280x720
+    return b;
+}
 
 void check_within(const std::string& name, const TwinMeasurement& m, const TwinBounds& b) {
     const Equivalence& e = m.full;
@@ -70,6 +87,38 @@ TEST_CASE("glsl: whole frame within measured bounds on every shared mesh, 1280x7
         p.occlusion.radius = default_radius(s.mesh);
         const Camera cam = sized(s.camera, 1280, 720);
         check_within(stem, measure_twin(renderer(), s.mesh, cam, p, 2), TwinBounds{});
+    }
+}
+
+TEST_CASE("glsl: horizon method, whole frame within measured bounds on every shared mesh, "
+          "1280x720",
+          "[glsl]") {
+    for (const char* stem : {"sponza", "bun_zipper", "CornellBox-Original", "ogre", "teapot"}) {
+        const Scene s = load_scene(shared_view(stem));
+        SsaoParams p;
+        p.method = AoMethod::horizon;
+        p.occlusion.radius = default_radius(s.mesh);
+        const Camera cam = sized(s.camera, 1280, 720);
+        check_within(std::string(stem) + ", horizon", measure_twin(renderer(), s.mesh, cam, p, 2),
+                     horizon_bounds());
+    }
+}
+
+TEST_CASE("glsl: horizon method, binary falloff and depth-aware blur, whole frame within bounds",
+          "[glsl]") {
+    for (const char* stem : {"sponza", "teapot"}) {
+        const Scene s = load_scene(shared_view(stem));
+        SsaoParams p;
+        p.method = AoMethod::horizon;
+        p.occlusion.radius = default_radius(s.mesh);
+        p.occlusion.falloff_power = 0;
+        p.horizon.slices = 4;
+        p.horizon.steps = 12;
+        p.horizon.spacing_power = 1;
+        p.blur.mode = BlurMode::depth;
+        check_within(std::string(stem) + ", horizon binary",
+                     measure_twin(renderer(), s.mesh, sized(s.camera, 640, 360), p, 2),
+                     horizon_bounds());
     }
 }
 

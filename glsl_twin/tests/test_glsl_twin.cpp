@@ -1,5 +1,6 @@
-// The shaders alone, on our own G-buffer and AO: bit for bit what compute_ao and blur_ao give,
-// because llvmpipe's division and square root are IEEE and every float in the shaders is precise.
+// The shaders alone, on our own G-buffer and AO: bit for bit what compute_ao and blur_ao give, for
+// both AO methods, because llvmpipe's division and square root are IEEE, every float in the
+// shaders is precise and the horizon shader's transcendentals are ports of det_math_lanes.h.
 // Plus the harness's own behaviour: renderer check, errors, odd sizes.
 #include <catch2/catch.hpp>
 
@@ -31,6 +32,25 @@ SsaoParams with(int samples, float radius, bool hemisphere, int falloff, int noi
     return p;
 }
 
+// The horizon method; radius and bias as fractions of the scene's default radius.
+SsaoParams horizon(int slices, int steps, int spacing, int falloff, float radius_scale, float bias,
+                   BlurMode blur, int blur_size = 0) {
+    SsaoParams p;
+    p.method = AoMethod::horizon;
+    p.horizon.slices = slices;
+    p.horizon.steps = steps;
+    p.horizon.spacing_power = spacing;
+    p.occlusion.falloff_power = falloff;
+    p.occlusion.radius = radius_scale; // times default_radius(mesh), by the test
+    p.occlusion.bias = bias;
+    p.blur.mode = blur;
+    p.blur.size = blur_size;
+    return p;
+}
+
+const char* const kSharedMeshes[] = {"sponza", "bun_zipper", "CornellBox-Original", "ogre",
+                                     "teapot"};
+
 } // namespace
 
 TEST_CASE("glsl: the context is llvmpipe, headless", "[glsl]") {
@@ -60,11 +80,56 @@ TEST_CASE("glsl: SSAO shader on our G-buffer is bit-identical to compute_ao", "[
         const OurGBuffer ours = our_gbuffer(s->mesh, cam);
         for (const Case& c : cases) {
             SsaoParams p = c.params;
-            if (s == &cornell && p.occlusion.radius == rt) p.occlusion.radius = rc * (p.occlusion.radius / rt);
+            if (s == &cornell && p.occlusion.radius == rt)
+                p.occlusion.radius = rc * (p.occlusion.radius / rt);
             const FloatPlane cpu = compute_ao(ours.g, ours.proj, p, SimdPath::scalar, 1);
             const FloatPlane gl = renderer().compute_ao(ours.g, ours.proj, p);
             const DiffStats d = diff_stats(cpu, gl);
             INFO(s->name << ", " << c.name << ": " << d.nonzero << " px differ, max " << d.max);
+            CHECK(d.nonzero == 0);
+        }
+    }
+}
+
+TEST_CASE("glsl: horizon shaders on our G-buffer are bit-identical to compute_ao and blur_ao",
+          "[glsl]") {
+    // Every branch of horizon.frag and the surface pass: one and many slices and steps, both
+    // spacings, binary, linear, quadratic and steep falloffs, no bias and a large one, a seed
+    // with high bits (folded into 32), a radius so large that most steps leave the screen; each
+    // followed by the blur (the horizon method's default footprint is 4, whatever noise_size).
+    struct HCase {
+        const char* name;
+        SsaoParams params;
+    };
+    HCase cases[] = {
+        {"default 2x8 quadratic, falloff 1", horizon(2, 8, 2, 1, 1.0f, 0.02f, BlurMode::box)},
+        {"1x1 linear, binary, no bias", horizon(1, 1, 1, 0, 1.0f, 0.0f, BlurMode::box)},
+        {"4x12 linear, falloff 2, depth blur", horizon(4, 12, 1, 2, 1.0f, 0.02f, BlurMode::depth)},
+        {"7x5, falloff 8, bias 0.5, 64-bit seed",
+         horizon(7, 5, 2, 8, 1.5f, 0.5f, BlurMode::box, 5)},
+        {"64 slices x 3 steps, binary", horizon(64, 3, 2, 0, 1.0f, 0.02f, BlurMode::none)},
+        {"1 slice x 64 steps, falloff 2", horizon(1, 64, 1, 2, 1.0f, 0.02f, BlurMode::depth, 3)},
+        {"huge radius (steps off screen)", horizon(3, 6, 2, 2, 40.0f, 0.02f, BlurMode::box)},
+    };
+    cases[3].params.horizon.seed = 0x123456789abcdef0ull;
+    cases[3].params.sampling.noise_size = 7; // not the footprint: size 5 is given
+    cases[0].params.sampling.noise_size = 7; // blur size 0: the horizon footprint 4, not 7
+    for (const char* stem : kSharedMeshes) {
+        const Scene s = load_scene(shared_view(stem));
+        const Camera cam = sized(s.camera, 333, 201); // odd sizes: no power-of-two luck
+        const OurGBuffer ours = our_gbuffer(s.mesh, cam);
+        for (const HCase& c : cases) {
+            SsaoParams p = c.params;
+            p.occlusion.radius = default_radius(s.mesh) * c.params.occlusion.radius;
+            const FloatPlane cpu_raw = compute_ao(ours.g, ours.proj, p, SimdPath::scalar, 1);
+            const FloatPlane cpu = blur_ao(cpu_raw, ours.g, ours.proj, p, SimdPath::scalar, 1);
+            const FloatPlane gl_raw = renderer().compute_ao(ours.g, ours.proj, p);
+            const FloatPlane gl = renderer().blur_ao(gl_raw, ours.g, ours.proj, p);
+            const DiffStats d_raw = diff_stats(cpu_raw, gl_raw), d = diff_stats(cpu, gl);
+            INFO(stem << ", " << c.name << ": raw " << d_raw.nonzero << " px differ (max "
+                      << d_raw.max << "), blurred " << d.nonzero << " px differ (max " << d.max
+                      << ")");
+            CHECK(d_raw.nonzero == 0);
             CHECK(d.nonzero == 0);
         }
     }
@@ -102,6 +167,18 @@ TEST_CASE("glsl: blur shaders on our AO are bit-identical to blur_ao", "[glsl]")
                                << b.tolerance << ": " << d.nonzero << " px differ, max " << d.max);
         CHECK(d.nonzero == 0);
     }
+    // The horizon method's raw AO; blur size 0 is its footprint 4, whatever noise_size says.
+    p.method = AoMethod::horizon;
+    p.sampling.noise_size = 7;
+    p.blur.size = 0;
+    const FloatPlane hraw = compute_ao(ours.g, ours.proj, p, SimdPath::automatic, 2);
+    for (const BlurMode mode : {BlurMode::box, BlurMode::depth}) {
+        p.blur.mode = mode;
+        const FloatPlane cpu = blur_ao(hraw, ours.g, ours.proj, p, SimdPath::scalar, 1);
+        const FloatPlane gl = renderer().blur_ao(hraw, ours.g, ours.proj, p);
+        INFO("horizon, " << to_string(mode) << ", size 0");
+        CHECK(diff_stats(cpu, gl).nonzero == 0);
+    }
 }
 
 TEST_CASE("glsl: tiny and odd image sizes render and match", "[glsl]") {
@@ -116,8 +193,15 @@ TEST_CASE("glsl: tiny and odd image sizes render and match", "[glsl]") {
         REQUIRE(f.gbuffer.width() == wh.first);
         REQUIRE(f.ao.height() == wh.second);
         const OurGBuffer ours = our_gbuffer(s.mesh, cam);
-        const FloatPlane cpu = compute_ao(ours.g, ours.proj, p, SimdPath::automatic, 1);
-        CHECK(diff_stats(cpu, renderer().compute_ao(ours.g, ours.proj, p)).nonzero == 0);
+        for (const AoMethod method : {AoMethod::seed, AoMethod::horizon}) {
+            SsaoParams q = p;
+            q.method = method;
+            const GlFrame frame = renderer().render(cam, q); // the whole frame runs too
+            REQUIRE(frame.ao_raw.width() == wh.first);
+            const FloatPlane cpu = compute_ao(ours.g, ours.proj, q, SimdPath::automatic, 1);
+            INFO(to_string(method) << " " << wh.first << "x" << wh.second);
+            CHECK(diff_stats(cpu, renderer().compute_ao(ours.g, ours.proj, q)).nonzero == 0);
+        }
     }
 }
 

@@ -67,6 +67,12 @@ std::string fmt(const char* f, double v) {
     return buf;
 }
 
+// "0 of 921600 px (max 0)": the pixels whose bits differ, of all, and the largest difference.
+std::string shader_cell(const DiffStats& d) {
+    return std::to_string(d.nonzero) + " of " + std::to_string(d.count) + " px (max " +
+           fmt("%.3g", d.max) + ")";
+}
+
 std::string markdown(const std::vector<Row>& rows, const CompareOptions& o, const GlContext& c,
                      const std::vector<SsaoParams>& methods) {
     std::ostringstream s;
@@ -108,9 +114,8 @@ std::string markdown(const std::vector<Row>& rows, const CompareOptions& o, cons
         s << "| " << r.name << " | " << to_string(r.method) << " | " << fmt("%.4g", e.ao_raw.max)
           << " | " << fmt("%.4g", e.ao_raw.p999) << " | " << fmt("%.3g", e.ao_raw.mean) << " | "
           << fmt("%.4g", e.ao.max) << " | " << fmt("%.4g", e.ao.p999) << " | "
-          << fmt("%.3g", e.ao.mean) << " | " << r.m.ssao_on_our_gbuffer.nonzero << " px (max "
-          << fmt("%.3g", r.m.ssao_on_our_gbuffer.max) << ") | " << r.m.blur_on_our_ao.nonzero
-          << " px (max " << fmt("%.3g", r.m.blur_on_our_ao.max) << ") |\n";
+          << fmt("%.3g", e.ao.mean) << " | " << shader_cell(r.m.ssao_on_our_gbuffer) << " | "
+          << shader_cell(r.m.blur_on_our_ao) << " |\n";
     }
     return s.str();
 }

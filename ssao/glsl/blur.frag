@@ -1,9 +1,11 @@
 #version 430 core
-// One pass of the separable AO blur: ssao/src/ssao_reference.cpp (blur_h_scalar, blur_v_scalar).
+// One pass of the separable AO blur: ssao/src/blur_reference.cpp (blur_h_reference,
+// blur_v_reference).
 // Run it twice, horizontal (u_axis = (1, 0)) from the raw AO into a temporary R32F target, then
 // vertical (u_axis = (0, 1)) from the temporary into the result, each with fullscreen.vert.
 //
-// Footprint as blur_ao sets it up: size = blur_size > 0 ? blur_size : noise_size,
+// Footprint as blur_ao sets it up: size = blur_footprint(params) (blur_size > 0 ? blur_size : the
+// method's noise period, noise_size for the seed method, 4 for the horizon method),
 // u_lo = -(size / 2), u_hi = u_lo + size - 1 (even sizes take one more tap on the negative side),
 // taps clamped to the edge. Box: the mean of the taps. Depth-aware (u_depth_aware): only taps whose
 // eye distance is within u_tolerance (relative) of the centre's are mixed; background pixels keep

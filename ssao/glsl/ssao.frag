@@ -1,6 +1,6 @@
 #version 430 core
-// The SSAO pass: ssao/src/ssao_reference.cpp (ambient_occlusion), step by step, one fragment per
-// pixel of a viewport the size of the G-buffer (draw with fullscreen.vert).
+// The seed method's AO pass: ssao/src/seed_reference.cpp (ambient_occlusion), step by step, one
+// fragment per pixel of a viewport the size of the G-buffer (draw with fullscreen.vert).
 //
 // The host defines SSAO_SAMPLES (the kernel length, 1..4096) after the #version line, and binds:
 //   texture unit 0  u_depth   the G-buffer's GL_DEPTH_COMPONENT32F texture (window depth,

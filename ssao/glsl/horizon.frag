@@ -123,7 +123,7 @@ void det_sincos(float x, out float sin_x, out float cos_x) {
 // The one place that decides them: path_abi.h's pixel_hash and the hash_slice / hash_step /
 // xi_slice / xi_step / phi lines of horizon_reference.cpp. A change there is a change here.
 
-// Wellons' lowbias32 of the pixel and the seed, in 32-bit unsigned arithmetic (wraps as on the CPU).
+// Wellons' lowbias32 of the pixel and the seed in 32-bit uint arithmetic (wraps as on the CPU).
 uint pixel_hash(uint x, uint y, uint seed) {
     uint h = (x * 0x9e3779b1u) ^ (y * 0x85ebca77u) ^ seed;
     h ^= h >> 16;
@@ -151,7 +151,7 @@ float slice_angle(int s, float xi_slice) {
     return phi;
 }
 
-// ---- horizon_reference.cpp -----------------------------------------------------------------------
+// ---- horizon_reference.cpp ----------------------------------------------------------------------
 
 // Left-to-right sums, the order of the CPU's dot3.
 float dot3(vec3 a, vec3 b) {

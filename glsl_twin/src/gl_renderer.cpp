@@ -15,6 +15,13 @@ namespace ssao::glsl {
 
 namespace {
 
+// validate(), and what the shaders do not cover: the plane-aware blur has no GLSL pass.
+void validate_for_twin(const SsaoParams& params) {
+    validate(params);
+    if (params.blur.mode == BlurMode::plane)
+        throw Error("GLSL twin: blur 'plane' has no shader (use none, box or depth)");
+}
+
 double now_ms() {
     using namespace std::chrono;
     return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
@@ -273,7 +280,7 @@ struct GlRenderer::State {
     Projection prepare(const Camera& camera, const SsaoParams& params, glm::mat4& view,
                        glm::mat4& projection) {
         validate_camera(camera);
-        validate(params);
+        validate_for_twin(params);
         if (!has_mesh) throw Error("GLSL twin: render before set_mesh");
         check_size(camera.width, camera.height);
         view = view_matrix(camera);
@@ -454,7 +461,7 @@ GlTimings GlRenderer::render_timed(const Camera& camera, const SsaoParams& param
 
 FloatPlane GlRenderer::compute_ao(const GBuffer& g, const Projection& p, const SsaoParams& params) {
     State& s = *s_;
-    validate(params);
+    validate_for_twin(params);
     Texture depth, normal;
     s.upload_gbuffer(g, depth, normal);
     s.ensure_targets(g.width(), g.height());
@@ -468,7 +475,7 @@ FloatPlane GlRenderer::compute_ao(const GBuffer& g, const Projection& p, const S
 FloatPlane GlRenderer::blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& p,
                                const SsaoParams& params) {
     State& s = *s_;
-    validate(params);
+    validate_for_twin(params);
     if (ao.width() != g.width() || ao.height() != g.height())
         throw Error("GLSL twin: blur_ao: AO and G-buffer sizes differ");
     Texture depth, normal;

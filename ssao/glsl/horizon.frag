@@ -120,8 +120,9 @@ void det_sincos(float x, out float sin_x, out float cos_x) {
 }
 
 // ---- Per-pixel slice directions and step jitter ------------------------------------------------
-// The one place that decides them: path_abi.h's pixel_hash and the hash_slice / hash_step /
-// xi_slice / xi_step / phi lines of horizon_reference.cpp. A change there is a change here.
+// The one place that decides them: path_abi.h's pixel_hash and the cell / block_slice /
+// block_step / xi_slice / xi_step / phi lines of horizon_reference.cpp. A change there is a
+// change here.
 
 // Wellons' lowbias32 of the pixel and the seed in 32-bit uint arithmetic (wraps as on the CPU).
 uint pixel_hash(uint x, uint y, uint seed) {
@@ -134,14 +135,19 @@ uint pixel_hash(uint x, uint y, uint seed) {
     return h;
 }
 
-// The pixel's slice rotation (x) and step jitter (y), in [0, 1) in steps of 2^-24 (exact: the
-// top 24 bits of a hash convert to float without rounding).
+// The pixel's slice rotation (x) and step jitter (y) in [0, 1), each stratified over 2x2 blocks:
+// the block's hash picks a jitter (its top 24 bits, exact in float) and a permutation of the four
+// cells, and the pixel takes its cell's stratum.
+float stratum(uint cell, uint block) {
+    precise float jitter = float(block >> 8) * 5.9604644775390625e-8; // 2^-24
+    precise float xi = (float(cell ^ (block & 3u)) + jitter) * 0.25;
+    return xi;
+}
 vec2 pixel_jitter(int x, int y) {
-    const uint hash_slice = pixel_hash(uint(x), uint(y), u_seed);
-    const uint hash_step = pixel_hash(uint(x), uint(y), u_seed ^ 0x5bd1e995u);
-    precise float xi_slice = float(hash_slice >> 8) * 5.9604644775390625e-8; // 2^-24
-    precise float xi_step = float(hash_step >> 8) * 5.9604644775390625e-8;
-    precise vec2 xi = vec2(xi_slice, xi_step);
+    const uint cell = uint(x & 1) + 2u * uint(y & 1);
+    const uint block_slice = pixel_hash(uint(x) >> 1, uint(y) >> 1, u_seed);
+    const uint block_step = pixel_hash(uint(x) >> 1, uint(y) >> 1, u_seed ^ 0x5bd1e995u);
+    precise vec2 xi = vec2(stratum(cell, block_slice), stratum(cell, block_step));
     return xi;
 }
 

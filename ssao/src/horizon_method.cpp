@@ -16,16 +16,17 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     const int W = g.width(), H = g.height();
     FloatPlane& surface = ws.horizon.surface;
     surface.resize(4 * W, H);
-    for_each_surface_row(g, proj, in.threads,
-                         [&](int y, const float* rd, const float* dx, const float* dy) {
-                             float* texel = surface.row(y);
-                             for (int x = 0; x < W; ++x, texel += 4) {
-                                 texel[0] = rd[x];
-                                 texel[1] = dx[x];
-                                 texel[2] = dy[x];
-                                 texel[3] = 0.0f;
-                             }
-                         });
+    inverse_eye_distance_plane(g, proj, in.threads, ws.horizon.rd);
+    for_each_slope_row(ws.horizon.rd, in.threads, [&](int y, const float* dx, const float* dy) {
+        const float* rd = ws.horizon.rd.row(y);
+        float* texel = surface.row(y);
+        for (int x = 0; x < W; ++x, texel += 4) {
+            texel[0] = rd[x];
+            texel[1] = dx[x];
+            texel[2] = dy[x];
+            texel[3] = 0.0f;
+        }
+    });
 
     const OcclusionParams& op = in.params.occlusion;
     const HorizonSampling& hp = in.params.horizon;

@@ -141,17 +141,14 @@ void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
     const int lo = -(size / 2), hi = lo + size - 1;
     if (params.blur.mode == BlurMode::plane) {
         SsaoWorkspace::PlaneBlurPlanes& pp = ws.plane_blur;
-        pp.rd.resize(W, H);
+        detail::inverse_eye_distance_plane(g, proj, threads, pp.rd);
         pp.slope_x.resize(W, H);
         pp.slope_y.resize(W, H);
         const size_t stride = pp.rd.stride();
-        detail::for_each_surface_row(
-            g, proj, threads, [&](int y, const float* rd, const float* dx, const float* dy) {
-                std::copy(rd, rd + W, pp.rd.row(y));
-                std::fill(pp.rd.row(y) + W, pp.rd.row(y) + stride, 0.0f); // padding: background
-                std::copy(dx, dx + W, pp.slope_x.row(y));
-                std::copy(dy, dy + W, pp.slope_y.row(y));
-            });
+        detail::for_each_slope_row(pp.rd, threads, [&](int y, const float* dx, const float* dy) {
+            std::copy(dx, dx + W, pp.slope_x.row(y));
+            std::copy(dy, dy + W, pp.slope_y.row(y));
+        });
         detail::PlaneBlurJob j{};
         j.in = ao.data();
         j.out = out.data();

@@ -27,9 +27,10 @@ struct SsaoWorkspace {
     FloatPlane eye_distance, blur_tmp;  // the blurs'
     std::vector<float> seed_noise_rows; // the seed method's noise tile repeated along a row
     // The horizon method's surface texels (inverse eye distance and its slopes per pixel, 4 floats
-    // each: a plane 4 W wide); allocated only when the method runs.
+    // each: a plane 4 W wide) and the inverse eye distances they are made from; allocated only
+    // when the method runs.
     struct HorizonPlanes {
-        FloatPlane surface;
+        FloatPlane surface, rd;
     } horizon;
     // The plane-aware blur's inverse eye distance and its slopes per pixel.
     struct PlaneBlurPlanes {

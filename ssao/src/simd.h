@@ -146,7 +146,7 @@ struct Lanes {
     static F div(F a, F b) { return _mm512_div_ps(a, b); }
     static F sqrt(F a) { return _mm512_sqrt_ps(a); }
     static F floor(F a) {
-        return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+        return _mm512_maskz_roundscale_ps(M(0xffff), a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     }
     static F neg(F a) {
         return _mm512_castsi512_ps(

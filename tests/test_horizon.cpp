@@ -76,12 +76,14 @@ TEST_CASE("horizon: every SIMD path and thread count gives the scalar bits on ev
             const Rendered r = render(s.mesh, s.camera);
             struct Variant {
                 int slices, steps, power, falloff;
-                float bias;
+                float bias, thickness;
             };
-            for (const Variant v : {Variant{2, 8, 2, 1, 0.02f}, Variant{3, 5, 1, 0, 0.0f},
-                                    Variant{1, 4, 2, 2, 0.1f}}) {
+            for (const Variant v :
+                 {Variant{2, 8, 2, 1, 0.02f, 0.0f}, Variant{3, 5, 1, 0, 0.0f, 0.0f},
+                  Variant{1, 4, 2, 2, 0.1f, 0.0f}, Variant{2, 6, 2, 1, 0.02f, 0.25f}}) {
                 SsaoParams p = horizon_params(default_radius(s.mesh), v.slices, v.steps);
                 p.horizon.spacing_power = v.power;
+                p.horizon.thickness = v.thickness;
                 p.occlusion.falloff_power = v.falloff;
                 p.occlusion.bias = v.bias;
                 const uint64_t ref = hash_plane(compute_ao(r.g, r.proj, p, SimdPath::scalar, 1));
@@ -89,7 +91,8 @@ TEST_CASE("horizon: every SIMD path and thread count gives the scalar bits on ev
                     for (int threads : {1, 3}) {
                         if (k == SimdPath::scalar && threads == 1) continue;
                         INFO(view << " " << w << "x" << h << " " << to_string(k) << " threads "
-                                  << threads << " slices " << v.slices << " steps " << v.steps);
+                                  << threads << " slices " << v.slices << " steps " << v.steps
+                                  << " thickness " << v.thickness);
                         CHECK(hash_plane(compute_ao(r.g, r.proj, p, k, threads)) == ref);
                     }
             }

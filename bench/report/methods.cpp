@@ -29,17 +29,19 @@ std::vector<MethodConfig> method_configs() {
         BlurMode blur;
         int blur_size;
         float plane_tolerance;
+        float thickness = 0.0f; // fraction of R, 0 = solid
     };
     const float t = BlurParams{}.plane_tolerance;
     const Variant variants[] = {
-        {1, 8, 2, BlurMode::plane, 3, t},       {1, 16, 2, BlurMode::plane, 3, t},
-        {2, 8, 2, BlurMode::plane, 3, t},       {2, 12, 2, BlurMode::plane, 3, t},
-        {2, 16, 2, BlurMode::none, 0, t},       {2, 16, 2, BlurMode::depth, 3, t},
-        {2, 16, 2, BlurMode::plane, 3, 0.002f}, {2, 16, 2, BlurMode::plane, 3, t},
-        {2, 16, 2, BlurMode::plane, 3, 0.005f}, {2, 16, 1, BlurMode::plane, 3, t},
-        {2, 16, 2, BlurMode::plane, 5, t},      {3, 12, 2, BlurMode::plane, 3, t},
-        {3, 16, 2, BlurMode::plane, 3, t},      {4, 16, 2, BlurMode::none, 0, t},
-        {4, 16, 2, BlurMode::plane, 3, t},
+        {1, 8, 2, BlurMode::plane, 3, t},        {1, 16, 2, BlurMode::plane, 3, t},
+        {2, 8, 2, BlurMode::plane, 3, t},        {2, 12, 2, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::none, 0, t},        {2, 16, 2, BlurMode::depth, 3, t},
+        {2, 16, 2, BlurMode::plane, 3, 0.002f},  {2, 16, 2, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::plane, 3, 0.005f},  {2, 16, 1, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::plane, 5, t},       {3, 12, 2, BlurMode::plane, 3, t},
+        {3, 16, 2, BlurMode::plane, 3, t},       {4, 16, 2, BlurMode::none, 0, t},
+        {4, 16, 2, BlurMode::plane, 3, t},       {2, 16, 2, BlurMode::plane, 3, t, 0.25f},
+        {2, 16, 2, BlurMode::plane, 3, t, 0.5f},
     };
     for (const Variant& v : variants) {
         SsaoParams p;
@@ -50,6 +52,7 @@ std::vector<MethodConfig> method_configs() {
         p.blur.mode = v.blur;
         p.blur.size = v.blur_size;
         p.blur.plane_tolerance = v.plane_tolerance;
+        p.horizon.thickness = v.thickness;
         std::string name = fmt("horizon %dx%d spacing^%d, ", v.slices, v.steps, v.power);
         if (v.blur == BlurMode::none)
             name += "no blur";
@@ -57,6 +60,7 @@ std::vector<MethodConfig> method_configs() {
             name += fmt("plane blur %d tolerance %g", v.blur_size, double(v.plane_tolerance));
         else
             name += fmt("%s blur %d", to_string(v.blur), v.blur_size);
+        if (v.thickness > 0.0f) name += fmt(", thickness %g R", double(v.thickness));
         c.push_back({name, p});
     }
     SsaoParams limit;

@@ -96,7 +96,8 @@ TEST_CASE("glsl: horizon shaders on our G-buffer are bit-identical to compute_ao
     // Every branch of horizon.frag and the surface pass: one and many slices and steps, both
     // spacings, binary, linear, quadratic and steep falloffs, no bias and a large one, a seed
     // with high bits (folded into 32), a radius so large that most steps leave the screen; each
-    // followed by the blur (the horizon method's default footprint is 4, whatever noise_size).
+    // followed by the blur (the horizon method's default footprint is 3, whatever noise_size); a
+    // finite thickness.
     struct HCase {
         const char* name;
         SsaoParams params;
@@ -110,10 +111,12 @@ TEST_CASE("glsl: horizon shaders on our G-buffer are bit-identical to compute_ao
         {"64 slices x 3 steps, binary", horizon(64, 3, 2, 0, 1.0f, 0.02f, BlurMode::none)},
         {"1 slice x 64 steps, falloff 2", horizon(1, 64, 1, 2, 1.0f, 0.02f, BlurMode::depth, 3)},
         {"huge radius (steps off screen)", horizon(3, 6, 2, 2, 40.0f, 0.02f, BlurMode::box)},
+        {"2x12, thickness R / 4", horizon(2, 12, 2, 1, 1.0f, 0.02f, BlurMode::box, 3)},
     };
+    cases[7].params.horizon.thickness = 0.25f;
     cases[3].params.horizon.seed = 0x123456789abcdef0ull;
     cases[3].params.sampling.noise_size = 7; // not the footprint: size 5 is given
-    cases[0].params.sampling.noise_size = 7; // blur size 0: the horizon footprint 4, not 7
+    cases[0].params.sampling.noise_size = 7; // blur size 0: the horizon footprint 3, not 7
     for (const char* stem : kSharedMeshes) {
         const Scene s = load_scene(shared_view(stem));
         const Camera cam = sized(s.camera, 333, 201); // odd sizes: no power-of-two luck

@@ -26,6 +26,7 @@ uniform vec2 u_half_size_p;              // W P00 / 2, H P11 / 2: half_width_p00
 uniform vec2 u_two_over_size;            // 2 / W, 2 / H
 uniform float u_radius, u_inv_radius;    // R, 1 / R
 uniform float u_radius2, u_bias_eye;     // R * R, bias * R
+uniform float u_thickness_eye;           // thickness * R, 0 = solid
 uniform int u_falloff_power;             // 0..8
 uniform int u_slices, u_steps;           // 1..64 each
 uniform float u_inv_steps;               // 1 / steps
@@ -274,10 +275,25 @@ void main() {
                 precise float h = positive ? h_abs : -h_abs;
                 precise float a =
                     arc_measure(h, cos_h, positive ? sin_abs : -sin_abs, cos_g, sin_g);
+                // Thickness: only the directions between the slab's back and front are hidden
+                // where its back lies above the horizon so far.
+                precise float a_low = a_cur;
+                if (u_thickness_eye > 0.0) {
+                    precise float back = 1.0 + u_thickness_eye / sqrt(dot3(smp, smp));
+                    precise vec3 db =
+                        vec3(smp.x * back - p.x, smp.y * back - p.y, smp.z * back - p.z);
+                    precise float cos_b = dot3(db, v) / sqrt(dot3(db, db));
+                    cos_b = cos_b > 1.0 ? 1.0 : cos_b < -1.0 ? -1.0 : cos_b;
+                    precise float sin_b = sqrt(1.0 - cos_b * cos_b);
+                    precise float hb_abs = det_acos(cos_b);
+                    precise float a_back = arc_measure(positive ? hb_abs : -hb_abs, cos_b,
+                                                       positive ? sin_b : -sin_b, cos_g, sin_g);
+                    if (cos_b > cos_cur) a_low = cos_b < cos_h ? a_back : a;
+                }
                 // w at the hidden arc's mean distance between the two steps.
                 precise float t_hit = 0.5 * (t_before + t);
                 side_occluded[side] =
-                    side_occluded[side] + occlusion_falloff(t_hit) * (a_cur - a);
+                    side_occluded[side] + occlusion_falloff(t_hit) * (a_low - a);
                 cos_cur = cos_h;
                 a_cur = a;
             }

@@ -55,6 +55,7 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     j.inv_radius = 1.0f / op.radius;
     j.radius2 = op.radius * op.radius;
     j.bias_eye = op.bias * op.radius;
+    j.thickness_eye = hp.thickness * op.radius;
     j.falloff_power = op.falloff_power;
     const HorizonRowsFn rows = in.path.horizon_rows;
     parallel_chunks(in.threads, H, kRowGrain, [&](int y0, int y1) { rows(j, y0, y1); });

@@ -154,11 +154,29 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
                 const float h_abs = acos_deterministic(cos_h);
                 const float h = positive ? h_abs : -h_abs;
                 const float a = arc_measure(h, cos_h, positive ? sin_abs : -sin_abs, cos_g, sin_g);
+                // Thickness: the surface is a slab thickness_eye deep along its view ray. Where its
+                // back lies above the horizon so far, the directions between the two pass behind
+                // it, and only those between the back and the front are hidden (the horizon still
+                // rises to the front: what passes behind is not looked at again).
+                float a_low = a_cur;
+                if (j.thickness_eye > 0.0f) {
+                    const float back =
+                        1.0f + j.thickness_eye / __builtin_sqrtf(dot3(sample, sample));
+                    const Vec3 db = {sample.x * back - p.x, sample.y * back - p.y,
+                                     sample.z * back - p.z};
+                    float cos_b = dot3(db, v) / __builtin_sqrtf(dot3(db, db));
+                    cos_b = cos_b > 1.0f ? 1.0f : cos_b < -1.0f ? -1.0f : cos_b;
+                    const float sin_b = __builtin_sqrtf(1.0f - cos_b * cos_b);
+                    const float hb_abs = acos_deterministic(cos_b);
+                    const float a_back = arc_measure(positive ? hb_abs : -hb_abs, cos_b,
+                                                     positive ? sin_b : -sin_b, cos_g, sin_g);
+                    if (cos_b > cos_cur) a_low = cos_b < cos_h ? a_back : a;
+                }
                 // The hidden arc's hits are spread between the two steps: w at their mean
                 // distance (for w linear in t, the mean of w over a uniform spread).
                 const float t_hit = 0.5f * (t_before + t);
                 side_occluded[side] =
-                    side_occluded[side] + occlusion_falloff(j, t_hit) * (a_cur - a);
+                    side_occluded[side] + occlusion_falloff(j, t_hit) * (a_low - a);
                 cos_cur = cos_h;
                 a_cur = a;
             }

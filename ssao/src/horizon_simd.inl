@@ -116,9 +116,10 @@ inline void march_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
     const F sample_dist = L::div(one, rd);
     const F ndc_x = L::sub(L::mul(qx, L::set1(j.two_over_width)), one);
     const F ndc_y = L::sub(L::mul(qy, L::set1(j.two_over_height)), one);
-    const Vec3 d = {L::sub(L::mul(L::mul(ndc_x, L::set1(j.inv_p00)), sample_dist), px.p.x),
-                    L::sub(L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), sample_dist), px.p.y),
-                    L::sub(L::neg(sample_dist), px.p.z)};
+    const Vec3 sample = {L::mul(L::mul(ndc_x, L::set1(j.inv_p00)), sample_dist),
+                         L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), sample_dist),
+                         L::neg(sample_dist)};
+    const Vec3 d = {L::sub(sample.x, px.p.x), L::sub(sample.y, px.p.y), L::sub(sample.z, px.p.z)};
     const F t2 = dot3(d, d);
     const F t = L::sqrt(t2);
     const F t_before = L::select(L::lt(side.t_prev, t), side.t_prev, t);
@@ -134,8 +135,24 @@ inline void march_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
     const F h = side.positive ? h_abs : L::neg(h_abs);
     const F a =
         arc_measure(h, cos_h, side.positive ? sin_abs : L::neg(sin_abs), sl.cos_g, sl.sin_g);
+    F a_low = side.a_cur;
+    if (j.thickness_eye > 0.0f) {
+        const F back = L::add(one, L::div(L::set1(j.thickness_eye), L::sqrt(dot3(sample, sample))));
+        const Vec3 db = {L::sub(L::mul(sample.x, back), px.p.x),
+                         L::sub(L::mul(sample.y, back), px.p.y),
+                         L::sub(L::mul(sample.z, back), px.p.z)};
+        F cos_b = L::div(dot3(db, px.v), L::sqrt(dot3(db, db)));
+        cos_b = L::select(L::gt(cos_b, one), one,
+                          L::select(L::lt(cos_b, L::set1(-1.0f)), L::set1(-1.0f), cos_b));
+        const F sin_b = L::sqrt(L::sub(one, L::mul(cos_b, cos_b)));
+        const F hb_abs = det::acos<L>(cos_b);
+        const F a_back = arc_measure(side.positive ? hb_abs : L::neg(hb_abs), cos_b,
+                                     side.positive ? sin_b : L::neg(sin_b), sl.cos_g, sl.sin_g);
+        a_low =
+            L::select(L::gt(cos_b, side.cos_cur), L::select(L::lt(cos_b, cos_h), a_back, a), a_low);
+    }
     const F t_hit = L::mul(half, L::add(t_before, t));
-    const F contribution = L::mul(occlusion_falloff(j, t_hit), L::sub(side.a_cur, a));
+    const F contribution = L::mul(occlusion_falloff(j, t_hit), L::sub(a_low, a));
     side.occluded = L::add(side.occluded, L::select(m, contribution, zero));
     side.cos_cur = L::select(m, cos_h, side.cos_cur);
     side.a_cur = L::select(m, a, side.a_cur);

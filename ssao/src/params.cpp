@@ -42,6 +42,8 @@ void validate(const SsaoParams& p) {
     if (h.steps < 1 || h.steps > 64) bad("horizon_steps", text(h.steps), "1..64");
     if (h.spacing_power < 1 || h.spacing_power > 2)
         bad("horizon_spacing_power", text(h.spacing_power), "1..2");
+    if (!std::isfinite(h.thickness) || h.thickness < 0.0f || h.thickness > 100.0f)
+        bad("horizon_thickness", text(h.thickness), "0..100");
     const BlurParams& b = p.blur;
     if (b.mode != BlurMode::none && b.mode != BlurMode::box && b.mode != BlurMode::depth &&
         b.mode != BlurMode::plane)

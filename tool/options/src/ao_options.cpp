@@ -158,6 +158,11 @@ std::vector<AoOption> make_table() {
                            "seed of the per-pixel slice rotation and step jitter",
                            Bounds<uint64_t>{0, std::numeric_limits<uint64_t>::max()},
                            [](P& p) -> uint64_t& { return p.horizon.seed; }));
+    t.push_back(number_row("--horizon-thickness", "horizon_thickness", kHorizon, "T",
+                           "thickness of surfaces as a fraction of the radius: rays pass behind "
+                           "them beyond it, 0 = solid",
+                           Bounds<float>{0.0f, 100.0f},
+                           [](P& p) -> float& { return p.horizon.thickness; }));
     // The blur.
     t.push_back(choice_row("--blur", "blur", kBlur, "MODE", "blur after AO", kBlurModes,
                            &parse_blur_mode, [](P& p) -> BlurMode& { return p.blur.mode; }));

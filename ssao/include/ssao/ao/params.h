@@ -50,6 +50,10 @@ struct HorizonSampling {
     // Per-pixel slice rotation and step jitter come from an integer hash of the pixel and this
     // seed.
     uint64_t seed = 1;
+    // Thickness of what the depth buffer shows, a fraction of R (0..100): a step's surface hides
+    // only the directions that pass within this depth behind it, so rays can pass behind thin
+    // objects. 0: everything behind the depth buffer is solid.
+    float thickness = 0.0f;
 };
 
 struct BlurParams {

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -213,15 +214,47 @@ FloatPlane raytraced(const reference::RayTracer& tracer, const Camera& camera, c
     return ao;
 }
 
-namespace {
 FloatPlane mean_of(const FloatPlane& a, const FloatPlane& b) {
+    if (a.width() != b.width() || a.height() != b.height()) throw Error("mean_of: sizes differ");
     FloatPlane m(a.width(), a.height(), 1.0f);
     for (int y = 0; y < a.height(); ++y)
         for (int x = 0; x < a.width(); ++x)
             m.at(x, y) = float((double(a.at(x, y)) + double(b.at(x, y))) * 0.5);
     return m;
 }
-} // namespace
+
+ConvergedHorizon converged_horizon(const GBuffer& g, const Projection& proj, const Options& opt,
+                                   const SsaoParams& params) {
+    const int W = g.width(), H = g.height();
+    const int half = std::max(1, opt.horizon_converged_seeds / 2);
+    auto mean_of_seeds = [&](int first_seed) {
+        std::vector<double> sum(size_t(W) * size_t(H), 0.0);
+        for (int k = 0; k < half; ++k) {
+            SsaoParams p = params;
+            p.method = AoMethod::horizon;
+            p.horizon.slices = opt.horizon_converged_slices;
+            p.horizon.steps = opt.horizon_converged_steps;
+            p.horizon.seed = uint64_t(first_seed + k);
+            p.blur.mode = BlurMode::none; // the limit of the estimator itself, not of a filter
+            const FloatPlane ao = compute_ao(g, proj, p, SimdPath::automatic, hardware_threads());
+            for (int y = 0; y < H; ++y)
+                for (int x = 0; x < W; ++x) sum[size_t(y) * W + x] += double(ao.at(x, y));
+        }
+        FloatPlane out(W, H, 1.0f);
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) out.at(x, y) = float(sum[size_t(y) * W + x] / double(half));
+        return out;
+    };
+    const double t0 = now_ms();
+    const FloatPlane a = mean_of_seeds(101), b = mean_of_seeds(101 + half);
+    ConvergedHorizon c;
+    c.ao = mean_of(a, b);
+    c.mc = reference::compare_foreground(a, b, g).rmse / 2.0;
+    progress("  converged horizon %dx%d, %d seeds: %.1f s, MC RMSE %.2g",
+             opt.horizon_converged_slices, opt.horizon_converged_steps, 2 * half,
+             (now_ms() - t0) / 1000.0, c.mc);
+    return c;
+}
 
 References make_references(const reference::RayTracer& tracer, const Camera& camera,
                            const GBuffer& g, const Projection& proj, const Options& opt,
@@ -230,10 +263,10 @@ References make_references(const reference::RayTracer& tracer, const Camera& cam
     const FloatPlane conv_a = converged(g, proj, params, opt.converged_samples, half_seeds, 101);
     const FloatPlane conv_b =
         converged(g, proj, params, opt.converged_samples, half_seeds, 101 + half_seeds);
-    const FloatPlane rt_a =
-        raytraced(tracer, camera, g, opt, params.occlusion.radius, params.occlusion.falloff_power, opt.rays / 2, 0);
-    const FloatPlane rt_b =
-        raytraced(tracer, camera, g, opt, params.occlusion.radius, params.occlusion.falloff_power, opt.rays / 2, 1);
+    const FloatPlane rt_a = raytraced(tracer, camera, g, opt, params.occlusion.radius,
+                                      params.occlusion.falloff_power, opt.rays / 2, 0);
+    const FloatPlane rt_b = raytraced(tracer, camera, g, opt, params.occlusion.radius,
+                                      params.occlusion.falloff_power, opt.rays / 2, 1);
     References r;
     r.conv = mean_of(conv_a, conv_b);
     r.rt = mean_of(rt_a, rt_b);
@@ -307,15 +340,23 @@ double to_double(const std::string& s, const std::string& what) {
     return v;
 }
 
+// "SxK" -> (S, K).
+std::pair<int, int> slices_steps(const std::string& s, const std::string& what) {
+    const auto x = s.find('x');
+    if (x == std::string::npos) throw Error("bad '" + s + "' for " + what + " (SLICESxSTEPS)");
+    return {to_int(s.substr(0, x), what), to_int(s.substr(x + 1), what)};
+}
+
 const char* kUsage =
     "usage: ssao_report COMMAND [options]\n"
     "commands:\n"
-    "  sweep     samples x blur x threads x size for every scene: CSV, Markdown, plots, strips\n"
+    "  sweep     both AO methods (seed: samples x blur; horizon: slices x steps x blur) x threads\n"
+    "            x size for every scene: CSV, Markdown, plots, strips\n"
     "  mc-error  Monte Carlo error of both references on one scene (--scenes NAME)\n"
     "  epsilon   the ray-offset study (self-hits, contact shadows)\n"
     "  radius    the radius-fraction study (--scenes, --fractions)\n"
     "  refs      only fill the ray-traced reference cache for the sweep (no timing)\n"
-    "  strips    only the strip images (first --sizes entry, --preset)\n"
+    "  strips    only the strip images (first --sizes entry, --preset, --horizon-preset)\n"
     "  methods   every AO method against the ray-traced reference, and the screen-space limit\n"
     "options (lists are comma-separated):\n"
     "  --meshes DIR        folder with the .view files (default ../shared/meshes)\n"
@@ -325,13 +366,23 @@ const char* kUsage =
     "  --scenes LIST       .view stems (default: all)\n"
     "  --sizes LIST        WxH (default 1280x720,1920x1080)\n"
     "  --samples LIST      (default 4,8,16,32,64)\n"
-    "  --blurs LIST        none,box,depth\n"
+    "  --blurs LIST        seed method's blurs: none,box,depth,plane (default none,box,depth)\n"
     "  --threads LIST      (default 1,2)\n"
+    "  --horizon LIST      horizon configurations SxK (slices x steps, swept over "
+    "--horizon-blurs)\n"
+    "                      or SxK:BLUR (that blur only); 'none': the seed method only (default\n"
+    "                      1x8,2x8,2x12,2x16,3x16,4x16,2x16:none,2x16:depth)\n"
+    "  --horizon-blurs LIST  blurs for the SxK horizon points (default plane)\n"
+    "  --horizon-blur-size N  footprint side of the horizon method's blurs (default 3)\n"
+    "  --horizon-converged SxK[xN]  the horizon method's converged estimate: S slices x K\n"
+    "                      steps, no blur, mean of N seeds (default 32x32x2)\n"
     "  --runs N            timed frames per configuration, median taken (default 7)\n"
     "  --rays N            rays per pixel of the ray-traced reference (default 512)\n"
     "  --converged N[xK]   converged SSAO: N samples, mean of K seeds (default 4096x4)\n"
     "  --radius F          radius as a fraction of the bounding-box diagonal (default 0.03)\n"
-    "  --preset S,BLUR     the configuration shown in the strips (default 16,box)\n"
+    "  --preset S,BLUR     the seed configuration shown in the strips (default 8,box)\n"
+    "  --horizon-preset SxK,BLUR  the horizon configuration shown in the strips (default\n"
+    "                      3x16,plane; footprint --horizon-blur-size)\n"
     "  --fractions LIST    radius study fractions (default 0.01,0.02,0.03,0.05,0.08)\n"
     "  --offsets LIST      epsilon study offsets in ulps of the coordinate magnitude\n"
     "  --ray-counts LIST   mc-error study ray counts (default 64,256,1024)\n"
@@ -378,6 +429,37 @@ Options parse(int argc, char** argv) {
         } else if (a == "--threads") {
             o.threads.clear();
             for (const std::string& s : split(value(), ',')) o.threads.push_back(to_int(s, a));
+        } else if (a == "--horizon") {
+            o.horizon.clear();
+            const std::string v = value();
+            if (v != "none")
+                for (const std::string& item : split(v, ',')) {
+                    const auto colon = item.find(':');
+                    HorizonPoint hp;
+                    std::tie(hp.slices, hp.steps) = slices_steps(item.substr(0, colon), a);
+                    if (colon != std::string::npos) {
+                        hp.has_blur = true;
+                        hp.blur = parse_blur_mode(item.substr(colon + 1));
+                    }
+                    o.horizon.push_back(hp);
+                }
+        } else if (a == "--horizon-blurs") {
+            o.horizon_blurs.clear();
+            for (const std::string& s : split(value(), ','))
+                o.horizon_blurs.push_back(parse_blur_mode(s));
+        } else if (a == "--horizon-blur-size")
+            o.horizon_blur_size = to_int(value(), a);
+        else if (a == "--horizon-converged") {
+            const std::string v = value();
+            const auto x2 = v.find('x', v.find('x') + 1);
+            std::tie(o.horizon_converged_slices, o.horizon_converged_steps) =
+                slices_steps(v.substr(0, x2), a);
+            o.horizon_converged_seeds = x2 == std::string::npos ? 2 : to_int(v.substr(x2 + 1), a);
+        } else if (a == "--horizon-preset") {
+            const auto parts = split(value(), ',');
+            if (parts.size() != 2) throw Error("--horizon-preset needs SLICESxSTEPS,BLUR");
+            std::tie(o.horizon_preset_slices, o.horizon_preset_steps) = slices_steps(parts[0], a);
+            o.horizon_preset_blur = parse_blur_mode(parts[1]);
         } else if (a == "--runs")
             o.runs = to_int(value(), a);
         else if (a == "--rays")
@@ -414,6 +496,9 @@ Options parse(int argc, char** argv) {
     }
     if (o.runs < 1) throw Error("--runs must be >= 1");
     if (o.converged_seeds < 1) throw Error("--converged needs at least one seed");
+    if (o.horizon_converged_seeds < 1) throw Error("--horizon-converged needs at least one seed");
+    if (o.horizon_blur_size < 1) throw Error("--horizon-blur-size must be >= 1");
+    if (o.horizon_blurs.empty()) throw Error("--horizon-blurs needs at least one blur");
     return o;
 }
 

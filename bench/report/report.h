@@ -13,6 +13,14 @@
 
 namespace ssao::report {
 
+// One horizon configuration of the sweep: slices x steps per pixel, and the blur; a point whose
+// blur is unset is swept over Options::horizon_blurs.
+struct HorizonPoint {
+    int slices = 2, steps = 8;
+    bool has_blur = false;
+    BlurMode blur = BlurMode::plane;
+};
+
 struct Options {
     std::filesystem::path meshes;    // folder of .view files
     std::filesystem::path out;       // bench/results
@@ -22,13 +30,30 @@ struct Options {
     std::vector<int> samples{4, 8, 16, 32, 64};
     std::vector<BlurMode> blurs{BlurMode::none, BlurMode::box, BlurMode::depth};
     std::vector<int> threads{1, 2};
+    // The horizon method's configurations (empty: the seed method only), the blurs swept for the
+    // points that name none, and the footprint of its blurs.
+    std::vector<HorizonPoint> horizon{{1, 8},
+                                      {2, 8},
+                                      {2, 12},
+                                      {2, 16},
+                                      {3, 16},
+                                      {4, 16},
+                                      {2, 16, true, BlurMode::none},
+                                      {2, 16, true, BlurMode::depth}};
+    std::vector<BlurMode> horizon_blurs{BlurMode::plane};
+    int horizon_blur_size = 3;
+    // The horizon method's own converged estimate (its "grain" reference): slices x steps, no blur,
+    // mean of this many seeds.
+    int horizon_converged_slices = 32, horizon_converged_steps = 32, horizon_converged_seeds = 2;
     int runs = 7;                  // timed frames per configuration (median)
     int rays = 512;                // rays per pixel of the ray-traced reference
     int converged_samples = 4096;  // kernel size of the converged SSAO
     int converged_seeds = 4;       // converged SSAO = mean of this many seeds
     double radius_fraction = 0.03; // R = fraction * bounding-box diagonal
-    int preset_samples = 8;        // "ours at the default" in the strips (SsaoParams defaults)
+    int preset_samples = 8;        // the seed method in the strips (SsaoParams defaults)
     BlurMode preset_blur = BlurMode::box;
+    int horizon_preset_slices = 3, horizon_preset_steps = 16;    // the horizon method in the strips
+    BlurMode horizon_preset_blur = BlurMode::plane;              // footprint horizon_blur_size
     std::vector<double> fractions{0.01, 0.02, 0.03, 0.05, 0.08}; // radius study
     std::vector<double> offsets; // epsilon study (ulps); empty = built-in list
     std::vector<int> ray_counts; // mc-error study; empty = built-in list
@@ -56,6 +81,19 @@ float radius_for(const LoadedScene& s, double fraction);
 // the tested seed 1) of compute_ao with opt.converged_samples and no blur.
 FloatPlane converged(const GBuffer& g, const Projection& proj, const SsaoParams& params,
                      int samples, int seeds, int first_seed = 101);
+
+// The horizon method's converged estimate for `params` (its radius, bias, falloff): mean of two
+// halves a, b of opt.horizon_converged_seeds seeds (101, 102, ...; never the tested seed 1) at
+// opt.horizon_converged_slices x steps, no blur; mc = RMS(a - b) / 2 as for References.
+struct ConvergedHorizon {
+    FloatPlane ao;
+    double mc = 0;
+};
+ConvergedHorizon converged_horizon(const GBuffer& g, const Projection& proj, const Options& opt,
+                                   const SsaoParams& params);
+
+// Pixelwise mean of two planes of the same size (in double, rounded once).
+FloatPlane mean_of(const FloatPlane& a, const FloatPlane& b);
 
 // The ray-traced reference matching `params` (same R and falloff power), through the cache.
 FloatPlane raytraced(const reference::RayTracer& tracer, const Camera& camera, const GBuffer& g,

@@ -26,6 +26,7 @@ pt(b, m) = (b == 0 ? 6 : (b == 1 ? 4 : (b == 2 ? 8 : 12))) + (horizon(m) ? 1 : 0
 # Colour by method (seed blue, horizon red), lighter for the first size; the first size's front
 # dashed.
 colour(m, k) = word(horizon(m) ? "#f28e2b #b2182b #fdae6b #67000d" : "#4a90d9 #08306b #9ecae1 #08519c", (k - 1) % 4 + 1)
+dash(k) = k == 1 ? 2 : 1
 block(m, k, which) = 3 * n * (m - 1) + n * which + k - 1
 do for [panel = 0:1] {
     col = panel == 0 ? 2 : 3
@@ -35,7 +36,7 @@ do for [panel = 0:1] {
              using ($5 == b + 0 ? $1 : 1/0):col with points pt pt(b + 0, m) ps 1.3 \
              lc rgb colour(m, k) title sprintf("%s %s %s", word(methods, m), word(sizes, k), blurname(b + 0)), \
          for [m = 1:nm] for [k = 1:n] dat index block(m, k, panel + 1) using 1:col with lines \
-             lw 2 dt (k == 1 ? 2 : 1) lc rgb colour(m, k) title sprintf("%s front %s", word(methods, m), word(sizes, k)), \
+             lw 2 dt dash(k) lc rgb colour(m, k) title sprintf("%s front %s", word(methods, m), word(sizes, k)), \
          for [m = 1:nm] for [k = 1:n] dat index block(m, k, 0) using 1:col:(stringcolumn(4)) \
              with labels offset (horizon(m) ? -1.4 : 0.9), 0.6 font ",7" tc rgb colour(m, k) notitle
 }

@@ -375,7 +375,7 @@ const char* kUsage =
     "  --horizon-blurs LIST  blurs for the SxK horizon points (default plane)\n"
     "  --horizon-blur-size N  footprint side of the horizon method's blurs (default 3)\n"
     "  --horizon-converged SxK[xN]  the horizon method's converged estimate: S slices x K\n"
-    "                      steps, no blur, mean of N seeds (default 32x32x2)\n"
+    "                      steps, no blur, mean of N seeds (default 64x64x2)\n"
     "  --runs N            timed frames per configuration, median taken (default 7)\n"
     "  --rays N            rays per pixel of the ray-traced reference (default 512)\n"
     "  --converged N[xK]   converged SSAO: N samples, mean of K seeds (default 4096x4)\n"

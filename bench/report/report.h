@@ -43,8 +43,9 @@ struct Options {
     std::vector<BlurMode> horizon_blurs{BlurMode::plane};
     int horizon_blur_size = 3;
     // The horizon method's own converged estimate (its "grain" reference): slices x steps, no blur,
-    // mean of this many seeds.
-    int horizon_converged_slices = 32, horizon_converged_steps = 32, horizon_converged_seeds = 2;
+    // mean of this many seeds. 64 x 64 is the most the parameters allow; 32 x 32 stays further
+    // from it in the step count's bias and, with 2 seeds, twice as noisy.
+    int horizon_converged_slices = 64, horizon_converged_steps = 64, horizon_converged_seeds = 2;
     int runs = 7;                  // timed frames per configuration (median)
     int rays = 512;                // rays per pixel of the ray-traced reference
     int converged_samples = 4096;  // kernel size of the converged SSAO

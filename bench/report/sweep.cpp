@@ -308,7 +308,7 @@ std::string markdown(const Options& opt, const std::vector<Row>& rows,
             s += "| method | configuration | raster ms " + th + " | SSAO ms " + th + " | blur ms " +
                  th +
                  " | grain RMSE | MAE | P99 | accuracy RMSE | MAE | P99 | bias | front |\n"
-                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
             for (const Config& c : configs) {
                 const Row* lo = find(rows, sc, w, h, c, t_lo);
                 const Row* hi = t_lo == t_hi ? nullptr : find(rows, sc, w, h, c, t_hi);

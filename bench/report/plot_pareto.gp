@@ -16,7 +16,12 @@ set terminal pngcairo size 1400,640 font "DejaVu Sans,10"
 set output ARG2
 set multiplot layout 1,2 title sprintf("%s: error against SSAO + blur time (%s threads; labels: seed = samples, horizon = slices x steps)", scene, ARG5)
 set logscale xy
-set grid
+set grid xtics ytics mxtics mytics
+set autoscale fix
+set offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06
+set xtics (1, 2, 3, 5, 10, 20, 30, 50, 100, 200, 300, 500, 1000, 2000, 3000, 5000, 10000, 20000)
+set ytics (0.0003, 0.0005, 0.001, 0.002, 0.003, 0.005, 0.01, 0.02, 0.03, 0.05, 0.1, 0.2, 0.3, 0.5)
+set format xy "%g"
 set xlabel "SSAO + blur, ms (median)"
 set key below horizontal maxcols 4 font ",9"
 blurname(b) = b == 0 ? "no blur" : (b == 1 ? "box" : (b == 2 ? "depth" : "plane"))

@@ -188,7 +188,8 @@ std::string ms_pair(const Row* a, const Row* b, double (*get)(const Row&)) {
 
 std::string config_cells(const Config& c) {
     if (c.method == AoMethod::seed)
-        return fmt("seed | %d samples, %s", c.samples, to_string(c.blur));
+        return fmt("seed | %d samples, %s", c.samples,
+                   c.blur == BlurMode::none ? "no blur" : to_string(c.blur));
     return fmt("horizon | %d x %d, %s", c.slices, c.steps,
                c.blur == BlurMode::none ? "no blur"
                                         : fmt("%s %d", to_string(c.blur), c.footprint()).c_str());

@@ -15,6 +15,18 @@ option(SSAO_BUILD_BENCH "Build the benchmarks" ON)
 option(SSAO_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 option(SSAO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
+# The target architecture picks the SIMD translation units of every module (x86-64: SSE4.1, AVX2,
+# AVX-512; aarch64: NEON) and each module's one dispatch file; the other architecture's are not
+# compiled. Cross builds set it through the toolchain file (cmake/toolchain-aarch64-linux-gnu.cmake).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(SSAO_ARCH x86_64)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  set(SSAO_ARCH aarch64)
+else()
+  message(FATAL_ERROR "ssao builds for x86-64 and aarch64, not '${CMAKE_SYSTEM_PROCESSOR}'")
+endif()
+message(STATUS "ssao: target architecture ${SSAO_ARCH}")
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 # ssao_add_golden_test(): installed for consumers (see the end), and used by tests/golden/.

@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
     std::printf("\n%s 1920x1080 per kernel (bit-identical), 1 and 2 threads alternating (median of "
                 "%d):\n",
                 names[0].c_str(), frames);
-    for (SimdPath path : {SimdPath::sse41, SimdPath::avx2, SimdPath::avx512}) {
+    for (SimdPath path : {SimdPath::sse41, SimdPath::avx2, SimdPath::avx512, SimdPath::neon}) {
         const char* isa = to_string(path);
         if (!simd_path_supported(path)) {
             std::printf("  %s: not supported by this CPU\n", isa);

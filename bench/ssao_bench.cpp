@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
     for (int i = 2; i < argc; ++i) names.push_back(argv[i]);
     if (names.empty()) names = {"sponza", "ogre"};
     std::vector<SimdPath> paths;
-    for (SimdPath k : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
+    for (SimdPath k :
+         {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512, SimdPath::neon})
         if (simd_path_supported(k)) paths.push_back(k);
 
     std::printf(

@@ -3,12 +3,18 @@ include(Catch)
 
 # One Catch2 binary for the whole suite; each test_*.cpp is one area (scenes, raster, ssao, ...).
 file(GLOB SSAO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-# det_math_lanes_*.cpp: the deterministic math's lane templates in each ISA's flags (test_core.cpp).
-add_executable(ssao_tests main.cpp test_support.cpp ${SSAO_TEST_SOURCES}
-               det_math_lanes_sse41.cpp det_math_lanes_avx2.cpp det_math_lanes_avx512.cpp)
-set_source_files_properties(det_math_lanes_sse41.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1")
-set_source_files_properties(det_math_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
-set_source_files_properties(det_math_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+# det_math_lanes_*.cpp: the deterministic math's lane templates in each ISA's flags (test_core.cpp),
+# those of the target architecture.
+add_executable(ssao_tests main.cpp test_support.cpp ${SSAO_TEST_SOURCES})
+if(SSAO_ARCH STREQUAL "x86_64")
+  target_sources(ssao_tests PRIVATE
+                 det_math_lanes_sse41.cpp det_math_lanes_avx2.cpp det_math_lanes_avx512.cpp)
+  set_source_files_properties(det_math_lanes_sse41.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1")
+  set_source_files_properties(det_math_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  set_source_files_properties(det_math_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+else()
+  target_sources(ssao_tests PRIVATE det_math_lanes_neon.cpp)
+endif()
 target_include_directories(ssao_tests PRIVATE ${PROJECT_SOURCE_DIR}/ssao/src)
 target_link_libraries(ssao_tests PRIVATE ssao::ssao ssao::raster ssao::scenes ssao_io Catch2::Catch2
                                          ssao_build_flags)

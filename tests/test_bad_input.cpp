@@ -315,7 +315,7 @@ TEST_CASE("tool: bad command-line values name the option", "[bad_input][tool]") 
         {{"--repeat", "0"}, "--repeat"},
         {{"--blur", "gauss"}, "gauss"},
         {{"--blur-size", "65"}, "--blur-size"},
-        {{"--simd", "neon"}, "--simd: unknown SIMD path 'neon'"},
+        {{"--simd", "altivec"}, "--simd: unknown SIMD path 'altivec'"},
         {{"--frobnicate"}, "--frobnicate"},
         {{"--width"}, "--width: 1 required W missing"},
         {{"second.view"}, "not expected: second.view"},

@@ -12,9 +12,23 @@
 #include "ssao/core/random.h"
 #include "ssao/core/simd_path.h"
 
+// det_math_lanes_*.cpp: one per SIMD path of the target architecture (tests/CMakeLists.txt).
+using DetMathBatch = void (*)(const float*, const float*, int, float*, float*, float*, float*);
+struct DetMathPath {
+    ssao::SimdPath path;
+    DetMathBatch fn;
+};
+#if defined(__x86_64__)
 void det_math_batch_sse41(const float*, const float*, int, float*, float*, float*, float*);
 void det_math_batch_avx2(const float*, const float*, int, float*, float*, float*, float*);
 void det_math_batch_avx512(const float*, const float*, int, float*, float*, float*, float*);
+const DetMathPath kDetMathPaths[] = {{ssao::SimdPath::sse41, det_math_batch_sse41},
+                                     {ssao::SimdPath::avx2, det_math_batch_avx2},
+                                     {ssao::SimdPath::avx512, det_math_batch_avx512}};
+#elif defined(__aarch64__)
+void det_math_batch_neon(const float*, const float*, int, float*, float*, float*, float*);
+const DetMathPath kDetMathPaths[] = {{ssao::SimdPath::neon, det_math_batch_neon}};
+#endif
 
 namespace {
 
@@ -100,15 +114,8 @@ TEST_CASE("det_math lanes: every SIMD path gives the scalar bits", "[core][simd]
         x.push_back(e), y.push_back(-e);
     while (x.size() % 16) x.push_back(0.25f), y.push_back(0.75f);
     const int n = int(x.size());
-    using Batch = void (*)(const float*, const float*, int, float*, float*, float*, float*);
-    const struct {
-        ssao::SimdPath path;
-        Batch fn;
-    } paths[] = {{ssao::SimdPath::sse41, det_math_batch_sse41},
-                 {ssao::SimdPath::avx2, det_math_batch_avx2},
-                 {ssao::SimdPath::avx512, det_math_batch_avx512}};
     int checked = 0;
-    for (const auto& p : paths) {
+    for (const DetMathPath& p : kDetMathPaths) {
         if (!ssao::simd_path_supported(p.path)) continue;
         ++checked;
         std::vector<float> ac(n), at(n), sn(n), cs(n);
@@ -123,7 +130,8 @@ TEST_CASE("det_math lanes: every SIMD path gives the scalar bits", "[core][simd]
             REQUIRE(bits(cs[i]) == bits(c));
         }
     }
-    CHECK(checked >= 1); // every x86-64 machine this project supports has SSE4.1
+    // Every x86-64 machine this project supports has SSE4.1, every aarch64 one NEON.
+    CHECK(checked >= 1);
 }
 
 TEST_CASE("PRNG streams are pinned", "[core]") {
@@ -136,8 +144,9 @@ TEST_CASE("PRNG streams are pinned", "[core]") {
 }
 
 TEST_CASE("SIMD paths have one spelling", "[core]") {
-    for (ssao::SimdPath p : {ssao::SimdPath::automatic, ssao::SimdPath::scalar,
-                             ssao::SimdPath::sse41, ssao::SimdPath::avx2, ssao::SimdPath::avx512})
+    for (ssao::SimdPath p :
+         {ssao::SimdPath::automatic, ssao::SimdPath::scalar, ssao::SimdPath::sse41,
+          ssao::SimdPath::avx2, ssao::SimdPath::avx512, ssao::SimdPath::neon})
         CHECK(ssao::parse_simd_path(ssao::to_string(p)) == p);
     CHECK(std::string(ssao::to_string(ssao::SimdPath::sse41)) == "sse4.1");
     CHECK_THROWS_AS(ssao::parse_simd_path("sse"), ssao::Error);

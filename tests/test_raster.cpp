@@ -410,13 +410,18 @@ TEST_CASE("raster: buffers are bit-identical for 1, 2, 3, 4 and 8 threads", "[ra
 
 TEST_CASE("raster: every supported tile kernel path gives the same buffers, others throw",
           "[raster][shared]") {
+#if defined(__aarch64__)
+    const SimdPath kBaseline = SimdPath::neon;
+#else
+    const SimdPath kBaseline = SimdPath::sse41;
+#endif
     for (const char* view : {"sponza.view", "ogre.view"}) {
         const Scene s = load_scene(test::shared_mesh(view));
         const glm::mat4 V = view_matrix(s.camera), P = projection_matrix(s.camera);
         uint64_t ref[3] = {};
         int ran = 0;
         for (SimdPath path : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512,
-                              SimdPath::automatic})
+                              SimdPath::neon, SimdPath::automatic})
             for (int threads : {1, 3}) {
                 INFO(view << ", path " << to_string(path) << ", threads " << threads);
                 RasterParams rp = viewport(s.camera.width, s.camera.height, threads);
@@ -431,9 +436,9 @@ TEST_CASE("raster: every supported tile kernel path gives the same buffers, othe
                 }
                 RasterStats st;
                 const GBuffer g = rasterize(s.mesh, V, P, rp, &st);
-                // The kernel that ran: scalar has none of its own and runs the SSE4.1 baseline.
+                // The kernel that ran: scalar has none of its own and runs the baseline.
                 const SimdPath expected =
-                    path == SimdPath::scalar ? SimdPath::sse41 : resolve_simd_path(path);
+                    path == SimdPath::scalar ? kBaseline : resolve_simd_path(path);
                 CHECK(st.path == expected);
                 CHECK(resolve_raster_path(path) == expected);
                 const FloatPlane* n[3] = {&g.nx, &g.ny, &g.nz};
@@ -444,7 +449,7 @@ TEST_CASE("raster: every supported tile kernel path gives the same buffers, othe
                 CHECK(h[1] == ref[1]);
                 CHECK(h[2] == ref[2]);
             }
-        CHECK(ran >= 6); // scalar, sse41 and automatic at least, two thread counts each
+        CHECK(ran >= 6); // scalar, the baseline and automatic at least, two thread counts each
     }
 }
 

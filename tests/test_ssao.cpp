@@ -42,7 +42,8 @@ Mesh quad(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
 
 std::vector<SimdPath> supported_paths() {
     std::vector<SimdPath> paths;
-    for (SimdPath k : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
+    for (SimdPath k :
+         {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512, SimdPath::neon})
         if (simd_path_supported(k)) paths.push_back(k);
     return paths;
 }
@@ -342,7 +343,8 @@ TEST_CASE("ssao: parameters are validated with clear errors", "[ssao]") {
     p.occlusion.falloff_power = 9;
     CHECK_THROWS_WITH(validate(p), Catch::Contains("falloff_power"));
     CHECK_THROWS_WITH(parse_blur_mode("gauss"), Catch::Contains("gauss"));
-    CHECK_THROWS_WITH(parse_simd_path("neon"), Catch::Contains("neon"));
+    CHECK_THROWS_WITH(parse_simd_path("altivec"), Catch::Contains("altivec"));
+    CHECK(parse_simd_path("neon") == SimdPath::neon);
     CHECK(parse_simd_path("avx2") == SimdPath::avx2);
     CHECK_NOTHROW(validate(SsaoParams()));
 }

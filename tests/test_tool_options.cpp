@@ -370,7 +370,8 @@ TEST_CASE("tools: each refuses a bad value with a message that names the option"
          ssao::test::tool_path(),
          {"bench", "--simd", "sse"},
          1,
-         "--simd: unknown SIMD path 'sse' (expected auto, scalar, sse4.1, avx2 or avx512)"},
+         "--simd: unknown SIMD path 'sse' (expected auto, scalar, sse4.1, avx2, avx512 or "
+         "neon)"},
         {"ssao_golden",
          SSAO_GOLDEN_PATH,
          {"--threads", "0"},
@@ -401,7 +402,7 @@ TEST_CASE("tools: ssao render and ssao_golden refuse the same bad value identica
           "[options][tool]") {
     const std::string view = view_file().string();
     for (const std::vector<std::string>& bad :
-         std::vector<std::vector<std::string>>{{"--simd", "neon"},
+         std::vector<std::vector<std::string>>{{"--simd", "altivec"},
                                                {"--threads", "0"},
                                                {"--threads", "1.5"},
                                                {"--threads", "2000"},

@@ -325,7 +325,8 @@ std::string compiler_flags() {
 
 std::vector<SimdPath> supported_paths() {
     std::vector<SimdPath> v;
-    for (SimdPath p : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
+    for (SimdPath p :
+         {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512, SimdPath::neon})
         if (simd_path_supported(p)) v.push_back(p);
     return v;
 }

@@ -67,12 +67,16 @@ struct BandJob {
     float *nx, *ny, *nz;
 };
 
-// The tile kernel per instruction set (band_sse41.cpp, band_avx2.cpp, band_avx512.cpp).
+// The tile kernel per instruction set: band_sse41.cpp, band_avx2.cpp, band_avx512.cpp in x86-64
+// builds, band_neon.cpp in aarch64 builds (tile_kernels.h picks among those of the build).
 void band_sse41(const BandJob& job);
 void band_avx2(const BandJob& job);
 void band_avx512(const BandJob& job);
+void band_neon(const BandJob& job);
 // count_coverage's tile: adds 1 to count[y * stride + x] for each triangle covering pixel (x, y)
-// of the tile in front of the far plane (the same spans as band_*, no depth test).
+// of the tile in front of the far plane (the same spans as band_*, no depth test). One per
+// architecture, in its baseline kernel's file.
 void count_band_sse41(const BandJob& job, uint32_t* count, size_t stride);
+void count_band_neon(const BandJob& job, uint32_t* count, size_t stride);
 
 } // namespace ssao::raster_detail

@@ -26,11 +26,10 @@
 #include <thread>
 #include <vector>
 
-#include <immintrin.h>
-
 #include "binning.h"
 #include "ssao/core/error.h"
 #include "ssao/core/parallel.h"
+#include "tile_kernels.h"
 
 namespace ssao {
 
@@ -127,18 +126,13 @@ void prepare_frame(const Mesh& mesh, const glm::mat4& view, const glm::mat4& pro
     if (f.chunks.size() < size_t(f.nchunks)) f.chunks.resize(size_t(f.nchunks));
 }
 
-using BandKernel = void (*)(const BandJob&);
-
-// The tile kernel of a resolved path (resolve_raster_path).
-BandKernel tile_kernel(SimdPath path) {
-    switch (path) {
-    case SimdPath::avx512:
-        return band_avx512;
-    case SimdPath::avx2:
-        return band_avx2;
-    default:
-        return band_sse41;
-    }
+// A spin-wait hint to the core: PAUSE on x86-64, YIELD on aarch64.
+inline void spin_pause() {
+#if defined(__x86_64__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    __asm__ __volatile__("yield");
+#endif
 }
 
 BandJob band_job(const RasterFrame& f, int tile) {
@@ -167,7 +161,7 @@ BandJob band_job(const RasterFrame& f, int tile) {
 
 SimdPath resolve_raster_path(SimdPath requested) {
     const SimdPath path = resolve_simd_path(requested); // throws when this CPU lacks it
-    return path == SimdPath::scalar ? SimdPath::sse41 : path;
+    return path == SimdPath::scalar ? baseline_tile_path() : path;
 }
 
 GBuffer rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
@@ -205,7 +199,7 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
         for (int spin = 0; count.load(std::memory_order_acquire) < target; ++spin) {
             if (failed.load(std::memory_order_relaxed)) return false;
             if (spin < 2048)
-                _mm_pause();
+                spin_pause();
             else
                 std::this_thread::yield();
         }
@@ -263,7 +257,7 @@ Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const gl
                                const RasterParams& params, RasterStats* stats) {
     RasterStats st;
     resolve_raster_path(params.path); // the same parameter checks as rasterize
-    st.path = SimdPath::sse41;
+    st.path = baseline_tile_path();
     FrameLease lease;
     RasterFrame& f = *lease;
     FrameInputs in;
@@ -279,7 +273,7 @@ Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const gl
     Plane<uint32_t> count(params.width, params.height, 0u);
     parallel_chunks(threads, f.s.ntiles, 1, [&](int begin, int end) {
         for (int tile = begin; tile < end; ++tile)
-            count_band_sse41(band_job(f, tile), count.data(), count.stride());
+            count_band_baseline(band_job(f, tile), count.data(), count.stride());
     });
     if (stats) *stats = st;
     return count;

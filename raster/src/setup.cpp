@@ -9,7 +9,11 @@
 #include <cmath>
 #include <string>
 
-#include <smmintrin.h>
+#if defined(__aarch64__)
+#include <arm_neon.h>
+#else
+#include <emmintrin.h>
+#endif
 
 #include "binning.h"
 #include "ssao/core/error.h"
@@ -35,17 +39,31 @@ struct PlaneFit {
         det = ax * by - bx * ay;
     }
     // (d/dx, d/dy) of the plane through (v0, v1, v2): (az by - bz ay) / det and
-    // (ax bz - bx az) / det side by side in one register (one division instruction for two);
-    // both zero if either is not finite.
-    __m128d gradient(double v0, double v1, double v2) const {
-        if (det == 0.0) return _mm_setzero_pd();
+    // (ax bz - bx az) / det side by side in one register (one division instruction for two, SSE2
+    // on x86-64, NEON on aarch64: the same IEEE operations); both zero if either is not finite.
+    struct Gradient {
+        double dx, dy;
+    };
+    Gradient gradient(double v0, double v1, double v2) const {
+        if (det == 0.0) return {0.0, 0.0};
         const double az = v1 - v0, bz = v2 - v0;
+#if defined(__aarch64__)
+        const double l0[2] = {az, ax}, r0[2] = {by, bz}, l1[2] = {bz, bx}, r1[2] = {ay, az};
+        const float64x2_t num = vsubq_f64(vmulq_f64(vld1q_f64(l0), vld1q_f64(r0)),
+                                          vmulq_f64(vld1q_f64(l1), vld1q_f64(r1)));
+        const float64x2_t g = vdivq_f64(num, vdupq_n_f64(det));
+        const uint64x2_t ok = vcltq_f64(vabsq_f64(g), vdupq_n_f64(INFINITY));
+        if ((vgetq_lane_u64(ok, 0) & vgetq_lane_u64(ok, 1)) == 0) return {0.0, 0.0};
+        return {vgetq_lane_f64(g, 0), vgetq_lane_f64(g, 1)};
+#else
         const __m128d num = _mm_sub_pd(_mm_mul_pd(_mm_setr_pd(az, ax), _mm_setr_pd(by, bz)),
                                        _mm_mul_pd(_mm_setr_pd(bz, bx), _mm_setr_pd(ay, az)));
         const __m128d g = _mm_div_pd(num, _mm_set1_pd(det));
         const __m128d magnitude = _mm_andnot_pd(_mm_set1_pd(-0.0), g);
         const bool finite = _mm_movemask_pd(_mm_cmplt_pd(magnitude, _mm_set1_pd(INFINITY))) == 3;
-        return finite ? g : _mm_setzero_pd();
+        if (!finite) return {0.0, 0.0};
+        return {_mm_cvtsd_f64(g), _mm_cvtsd_f64(_mm_unpackhi_pd(g, g))};
+#endif
     }
 };
 
@@ -166,17 +184,17 @@ bool assemble(const Setup& s, const Projected* const* pv, const glm::vec3* const
     t.z0 = wz[0];
     t.x0 = xw[0];
     t.y0 = yw[0];
-    const __m128d gz = fit.gradient(wz[0], wz[1], wz[2]);
-    t.dzdx = _mm_cvtsd_f64(gz);
-    t.dzdy = _mm_cvtsd_f64(_mm_unpackhi_pd(gz, gz));
+    const PlaneFit::Gradient gz = fit.gradient(wz[0], wz[1], wz[2]);
+    t.dzdx = gz.dx;
+    t.dzdy = gz.dy;
     np.x0 = float(xw[0]);
     np.y0 = float(yw[0]);
     np.prim = prim;
     for (int c = 0; c < 3; ++c) {
         double q[3];
         for (int i = 0; i < 3; ++i) q[i] = double((*nrm[i])[c]) * inv_w[i];
-        const __m128d g = fit.gradient(q[0], q[1], q[2]);
-        const double ddx = _mm_cvtsd_f64(g), ddy = _mm_cvtsd_f64(_mm_unpackhi_pd(g, g));
+        const PlaneFit::Gradient g = fit.gradient(q[0], q[1], q[2]);
+        const double ddx = g.dx, ddy = g.dy;
         // Relative to the float-rounded origin, so that q0 + dqdx (x - x0) is exact at vertex 0.
         np.q0[c] = float(q[0] + ddx * (double(np.x0) - xw[0]) + ddy * (double(np.y0) - yw[0]));
         np.dqdx[c] = float(ddx);

@@ -100,6 +100,7 @@ extern const PathFunctions kScalarFunctions; // path_scalar.cpp: the references
 extern const PathFunctions kSse41Functions;  // path_sse41.cpp
 extern const PathFunctions kAvx2Functions;   // path_avx2.cpp
 extern const PathFunctions kAvx512Functions; // path_avx512.cpp
+extern const PathFunctions kNeonFunctions;   // path_neon.cpp (aarch64; the three above: x86-64)
 
 // The scalar references, the oracles of the SIMD twins.
 void seed_rows_reference(const SeedJob&, int y0, int y1);

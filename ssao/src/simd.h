@@ -1,9 +1,15 @@
 // A thin SIMD wrapper (in the spirit of Intel's Masked Occlusion Culling): the SSAO kernel is
 // written once against these lane types and compiled once per ISA. Only IEEE-exact operations are
-// exposed: no reciprocal or rsqrt approximations, no FMA.
+// exposed: no reciprocal or rsqrt approximations, no FMA. Every ISA's Lanes has the same operations
+// with the same results lane by lane (SSE4.1's are the reference for the edge cases: NaN, out-of-
+// range conversions), so the kernels may use any of them the same way on x86-64 and aarch64.
 #pragma once
 
+#if defined(SSAO_ISA_NEON)
+#include <arm_neon.h>
+#else
 #include <immintrin.h>
+#endif
 
 #include <cstddef>
 #include <cstdint>
@@ -156,8 +162,75 @@ struct Lanes {
         return _mm512_mask_i32gather_ps(fallback, m, idx, base, 4);
     }
 };
+#elif defined(SSAO_ISA_NEON)
+// AArch64 Advanced SIMD, 4 lanes: the SSE4.1 Lanes operation for operation. Where the instructions
+// differ, these mirror SSE's results: float -> int truncates with out-of-range and NaN lanes giving
+// INT32_MIN (vcvtq_s32_f32 alone saturates), masks are all-ones lanes tested whole (movemask reads
+// sign bits; a mask here is always a compare result or a combination of them), and no fused
+// multiply-add (vmlaq_f32/vfmaq_f32) is ever used: every product is rounded before its sum.
+struct Lanes {
+    static constexpr int kWidth = 4;
+    using F = float32x4_t;
+    using I = int32x4_t;
+    using M = uint32x4_t; // all-ones lanes
+    static F set1(float v) { return vdupq_n_f32(v); }
+    static F zero() { return vdupq_n_f32(0.0f); }
+    static F load(const float* p) { return vld1q_f32(p); }
+    static void store(float* p, F v) { vst1q_f32(p, v); }
+    static F iota() {
+        static constexpr float k[4] = {0, 1, 2, 3};
+        return vld1q_f32(k);
+    }
+    static F add(F a, F b) { return vaddq_f32(a, b); }
+    static F sub(F a, F b) { return vsubq_f32(a, b); }
+    static F mul(F a, F b) { return vmulq_f32(a, b); }
+    static F div(F a, F b) { return vdivq_f32(a, b); } // IEEE division, not vrecpeq
+    static F sqrt(F a) { return vsqrtq_f32(a); }       // IEEE square root, not vrsqrteq
+    static F floor(F a) { return vrndmq_f32(a); }      // round toward -inf, as _mm_floor_ps
+    static F neg(F a) { return vnegq_f32(a); }         // flips the sign bit only, as the xor
+    static F abs(F a) { return vabsq_f32(a); }         // clears the sign bit only, as the andnot
+    // Ordered compares: false where either lane is NaN, as _mm_cmplt_ps and friends.
+    static M lt(F a, F b) { return vcltq_f32(a, b); }
+    static M le(F a, F b) { return vcleq_f32(a, b); }
+    static M gt(F a, F b) { return vcgtq_f32(a, b); }
+    static M ge(F a, F b) { return vcgeq_f32(a, b); }
+    static M mand(M a, M b) { return vandq_u32(a, b); }
+    static M mnot(M a) { return vmvnq_u32(a); }
+    static bool any(M m) { return vmaxvq_u32(m) != 0; }
+    static F select(M m, F a, F b) { return vbslq_f32(m, a, b); }
+    // Truncation toward zero as _mm_cvttps_epi32, including its INT32_MIN for NaN and for
+    // |a| >= 2^31 (where -2^31 itself converts to INT32_MIN either way).
+    static I to_int(F a) {
+        const M in_range = vcaltq_f32(a, vdupq_n_f32(2147483648.0f)); // |a| < 2^31, false for NaN
+        return vbslq_s32(in_range, vcvtq_s32_f32(a), vdupq_n_s32(INT32_MIN));
+    }
+    static I imul_add(I a, int s, I b) { return vaddq_s32(vmulq_n_s32(a, s), b); }
+    static I iload(const int* p) { return vld1q_s32(p); }
+    // 32-bit integer lanes for the per-pixel hash (wrapping multiply, logical shift).
+    static I iset1(uint32_t v) { return vreinterpretq_s32_u32(vdupq_n_u32(v)); }
+    static I iota_i() {
+        static constexpr int32_t k[4] = {0, 1, 2, 3};
+        return vld1q_s32(k);
+    }
+    static I iadd(I a, I b) { return vaddq_s32(a, b); }
+    static I ixor(I a, I b) { return veorq_s32(a, b); }
+    static I imul(I a, I b) { return vmulq_s32(a, b); } // the low 32 bits, as _mm_mullo_epi32
+    template <int n> static I isrl(I a) {
+        return vreinterpretq_s32_u32(vshrq_n_u32(vreinterpretq_u32_s32(a), n));
+    }
+    static F from_int(I a) { return vcvtq_f32_s32(a); } // exact below 2^24
+    // No gather instruction: four scalar loads, then the fallback blended in, as the SSE4.1 path
+    // does. Every lane loads, masked or not, so masked-off lanes must hold an in-bounds index.
+    static F gather(const float* base, I idx, M m, F fallback) {
+        F v = vdupq_n_f32(base[vgetq_lane_s32(idx, 0)]);
+        v = vsetq_lane_f32(base[vgetq_lane_s32(idx, 1)], v, 1);
+        v = vsetq_lane_f32(base[vgetq_lane_s32(idx, 2)], v, 2);
+        v = vsetq_lane_f32(base[vgetq_lane_s32(idx, 3)], v, 3);
+        return vbslq_f32(m, v, fallback);
+    }
+};
 #else
-#error "define one of SSAO_ISA_SSE41, SSAO_ISA_AVX2, SSAO_ISA_AVX512"
+#error "define one of SSAO_ISA_SSE41, SSAO_ISA_AVX2, SSAO_ISA_AVX512, SSAO_ISA_NEON"
 #endif
 
 } // namespace

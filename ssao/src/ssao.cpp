@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "dispatch.h"
 #include "methods.h"
 #include "ssao/core/parallel.h"
 
@@ -13,19 +14,6 @@ namespace ssao {
 namespace {
 // Rows per band of the blur (at least): its slab (band + halo rows) and its input rows stay in L2.
 constexpr int kBlurBand = 32;
-
-const detail::PathFunctions& path_functions(SimdPath path) {
-    switch (resolve_simd_path(path)) {
-    case SimdPath::sse41:
-        return detail::kSse41Functions;
-    case SimdPath::avx2:
-        return detail::kAvx2Functions;
-    case SimdPath::avx512:
-        return detail::kAvx512Functions;
-    default:
-        return detail::kScalarFunctions;
-    }
-}
 
 void check_gbuffer(const GBuffer& g, const char* who) {
     const int w = g.depth.width(), h = g.depth.height();
@@ -107,7 +95,7 @@ void compute_ao(const GBuffer& g, const Projection& proj, const SsaoParams& para
                 int threads, FloatPlane& out, SsaoWorkspace& ws) {
     validate(params);
     check_gbuffer(g, "compute_ao");
-    const detail::PathFunctions& functions = path_functions(path);
+    const detail::PathFunctions& functions = detail::path_functions(path);
     prepare_view_space(g, proj, threads, ws.view);
     const detail::MethodInputs in{g, proj, ws.view, params, functions, threads};
     switch (params.method) {
@@ -133,7 +121,7 @@ void blur_ao(const FloatPlane& ao, const GBuffer& g, const Projection& proj,
         for (int y = 0; y < H; ++y) std::copy(ao.row(y), ao.row(y) + ao.stride(), out.row(y));
         return;
     }
-    const detail::PathFunctions& k = path_functions(path);
+    const detail::PathFunctions& k = detail::path_functions(path);
     const int size = blur_footprint(params);
     // Even sizes take one more tap on the negative side: offsets -2..1 for the 4x4 noise tile.
     const int lo = -(size / 2), hi = lo + size - 1;

@@ -294,7 +294,7 @@ inline std::string raster_one_input(const uint8_t* data, size_t size) {
         for (int x = 0; x < W; ++x)
             if (!(blurred.at(x, y) >= 0.0f && blurred.at(x, y) <= 1.0f))
                 return "blurred AO outside [0, 1]";
-    for (SimdPath k : {SimdPath::sse41, SimdPath::avx2, SimdPath::avx512}) {
+    for (SimdPath k : {SimdPath::sse41, SimdPath::avx2, SimdPath::avx512, SimdPath::neon}) {
         if (!simd_path_supported(k)) continue;
         const FloatPlane a = compute_ao(g, pr, p, k, threads);
         if (!same_bits(a, ao)) return std::string("raw AO differs on path ") + to_string(k);

@@ -169,7 +169,8 @@ std::string params_text(const SsaoParams& p) {
 // Rendering one case in one cell of the matrix.
 
 // A cell: the thread count and the kernel path (render_frame runs the SSAO kernels and the
-// rasterizer's tile kernel of the path's ISA, the SSE4.1 tile kernel for scalar).
+// rasterizer's tile kernel of the path's ISA, the baseline tile kernel for scalar: SSE4.1 on
+// x86-64, NEON on aarch64).
 struct Cell {
     int threads;
     SimdPath kernel;
@@ -473,9 +474,17 @@ void report_mismatch(const Options& o, const Case& c, const Cell& cell, const Re
             if (same_shape && from_dump.hash() == golden_hash) {
                 exact = &from_dump;
                 exact_from = "--expected-dir, whose file has the golden hash";
+            } else if (same_shape) {
+                // Not the expectation, but a known-good build's output: where this build differs
+                // from it, or that the expectation differs from both.
+                const ImageDiff d = compare_images(b.channels, from_dump.channels, b.count);
+                std::printf("    %s has hash %s, not the golden hash; against it: %s\n",
+                            file.c_str(), hash_hex(from_dump.hash()).c_str(), describe(d).c_str());
+                if (d.equal())
+                    std::printf("    this build renders that file bit for bit: the expectation "
+                                "differs from both\n");
             } else {
-                std::printf("    %s does not have the golden hash and shape, not used\n",
-                            file.c_str());
+                std::printf("    %s has another shape, not used\n", file.c_str());
             }
         }
     }
@@ -550,8 +559,8 @@ bool parse(int argc, char** argv, Options& o) {
     const std::vector<CLI::Option*> modes = {
         app.add_flag("--matrix", matrix,
                      "every case in every cell: threads 1, 2, 3, 8 x SIMD paths scalar, sse4.1, "
-                     "avx2, avx512 (those this CPU runs), each SSAO path with the rasterizer's "
-                     "tile kernel of its ISA"),
+                     "avx2, avx512, neon (those this CPU runs), each SSAO path with the "
+                     "rasterizer's tile kernel of its ISA"),
         options::add_number(app, "--repeat", repeat, options::Bounds<int>{2, 100000}, "N",
                             "render each case N times in one process; all renders must give the "
                             "same bytes, and the golden hashes",
@@ -662,16 +671,14 @@ std::vector<std::string> shared_views_without_case() {
 }
 
 // Each SSAO path is paired with the rasterizer's tile kernel of the same ISA (the scalar SSAO
-// path with the SSE4.1 baseline): the G-buffer is checked in every cell, so every tile kernel
-// meets every thread count, and every SSAO path gets the G-buffer all tile kernels agree on.
+// path with the baseline, SSE4.1 or NEON): the G-buffer is checked in every cell, so every tile
+// kernel meets every thread count, and every SSAO path gets the G-buffer all tile kernels agree on.
 std::vector<Cell> matrix_cells() {
     std::vector<Cell> cells;
     std::printf("matrix kernels (ssao path/raster tile kernel):");
-    const std::pair<SimdPath, const char*> kernels[] = {{SimdPath::scalar, "sse4.1"},
-                                                        {SimdPath::sse41, "sse4.1"},
-                                                        {SimdPath::avx2, "avx2"},
-                                                        {SimdPath::avx512, "avx512"}};
-    for (const auto& [k, raster] : kernels)
+    const SimdPath kernels[] = {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512,
+                                SimdPath::neon};
+    for (SimdPath k : kernels)
         if (simd_path_supported(k)) {
             std::printf(" %s/%s", to_string(k), to_string(resolve_raster_path(k)));
             for (int t : {1, 2, 3, 8}) cells.push_back({t, k});

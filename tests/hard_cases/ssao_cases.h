@@ -30,7 +30,8 @@ inline SsaoParams ao_params(float radius, int samples = 16, BlurMode blur = Blur
 
 inline std::vector<SimdPath> supported_paths() {
     std::vector<SimdPath> paths;
-    for (SimdPath k : {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512})
+    for (SimdPath k :
+         {SimdPath::scalar, SimdPath::sse41, SimdPath::avx2, SimdPath::avx512, SimdPath::neon})
         if (simd_path_supported(k)) paths.push_back(k);
     return paths;
 }

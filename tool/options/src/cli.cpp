@@ -137,7 +137,8 @@ CLI::Option* add_value_option(CLI::App& app, const std::string& flag, const std:
 
 const std::vector<SimdPath>& simd_paths() {
     static const std::vector<SimdPath> paths = {SimdPath::automatic, SimdPath::scalar,
-                                                SimdPath::sse41, SimdPath::avx2, SimdPath::avx512};
+                                                SimdPath::sse41,     SimdPath::avx2,
+                                                SimdPath::avx512,    SimdPath::neon};
     return paths;
 }
 

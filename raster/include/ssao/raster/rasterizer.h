@@ -26,9 +26,10 @@ struct RasterParams {
     int width = 0, height = 0;
     int threads = 1; // 1 = serial, no pool
     bool cull_backfaces = false;
-    // The tile kernel's instruction set. automatic: the widest this CPU has; scalar and sse41 both
-    // run the SSE4.1 baseline kernel (the rasterizer has no scalar kernel); avx2, avx512. All give
-    // the same bits. A path this CPU lacks throws ssao::Error (resolve_simd_path).
+    // The tile kernel's instruction set. automatic: the widest this CPU has; scalar runs the
+    // baseline kernel, as the rasterizer has no scalar kernel (sse41 on x86-64, which also has
+    // avx2 and avx512; neon on aarch64, its only one). All give the same bits. A path this CPU
+    // lacks throws ssao::Error (resolve_simd_path).
     SimdPath path = SimdPath::automatic;
 };
 
@@ -40,12 +41,14 @@ struct RasterStats {
     size_t triangles_rasterized = 0; // after clipping
     double setup_ms = 0, raster_ms = 0, resolve_ms = 0; // raster_ms includes the resolve (fused per
                                                         // tile); resolve_ms stays 0
-    // The tile kernel that ran: sse41, avx2 or avx512 (resolve_raster_path of RasterParams::path).
+    // The tile kernel that ran: sse41, avx2, avx512 or neon (resolve_raster_path of
+    // RasterParams::path).
     SimdPath path = SimdPath::automatic;
 };
 
-// The tile kernel that `requested` runs here: the widest for automatic, sse41 for scalar, else
-// `requested` itself. Throws ssao::Error when this CPU lacks it.
+// The tile kernel that `requested` runs here: the widest for automatic, the baseline (sse41 on
+// x86-64, neon on aarch64) for scalar, else `requested` itself. Throws ssao::Error when this CPU
+// lacks it.
 SimdPath resolve_raster_path(SimdPath requested);
 
 // Renders `mesh` (world space) with view and projection matrices (glm conventions). Depth test
@@ -62,7 +65,7 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
 
 // Test hook: how many triangles cover each pixel centre, ignoring depth (the same set-up, clipping
 // and fill rule as rasterize). A closed mesh must give exactly 1 inside its silhouette. Always
-// counts with the SSE4.1 kernel (params.path is checked, not used).
+// counts with the baseline kernel (params.path is checked, not used).
 Plane<uint32_t> count_coverage(const Mesh& mesh, const glm::mat4& view, const glm::mat4& projection,
                                const RasterParams& params, RasterStats* stats = nullptr);
 

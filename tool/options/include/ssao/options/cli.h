@@ -161,8 +161,9 @@ CLI::Option* add_choice(CLI::App& app, const std::string& flag, E& target,
 // Every SimdPath value, in the order the help lists them.
 const std::vector<SimdPath>& simd_paths();
 
-// --simd auto|scalar|sse4.1|avx2|avx512: the SIMD path of the AO and blur kernels; the default
-// shown is `path`'s value.
+// --simd auto|scalar|sse4.1|avx2|avx512|neon: the SIMD path of the AO and blur kernels (the same
+// spelling on every architecture; a path of another one is refused when it is resolved); the
+// default shown is `path`'s value.
 CLI::Option*
 add_simd_option(CLI::App& app, SimdPath& path,
                 const std::string& help =

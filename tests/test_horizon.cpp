@@ -40,7 +40,9 @@ Mesh quads(std::initializer_list<std::array<glm::vec3, 4>> faces) {
     Mesh m;
     for (const auto& f : faces) {
         const uint32_t b = uint32_t(m.positions.size());
-        m.positions.insert(m.positions.end(), f.begin(), f.end());
+        // One by one: GCC 12 for aarch64 warns (-Wstringop-overflow, a false positive) about the
+        // inlined range insert.
+        for (const glm::vec3& p : f) m.positions.push_back(p);
         m.indices.insert(m.indices.end(), {b, b + 1, b + 2, b, b + 2, b + 3});
     }
     return m;

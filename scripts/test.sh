@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # README command (2): the whole test suite. Installs what it needs, then runs each stage; any
-# failure stops it with a non-zero exit. Stages: the Release build and its ctest suite.
+# failure stops it with a non-zero exit. Stages: the Release build and its ctest suite, the
+# installed package and its consumer, the determinism matrix, the sanitizers, and the aarch64 build
+# under emulation against the same goldens.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
@@ -27,3 +29,8 @@ stage "ASan + UBSan build (g++) + the Catch2 suite under it, [heavy] skipped (sc
 sanitize_start=$SECONDS
 bash scripts/sanitize.sh
 echo "sanitizer stage: $((SECONDS - sanitize_start)) s"
+
+stage "aarch64: cross build, golden matrix (scalar, neon x threads 1 2 3 8), failure reports, ssao bench --quick under qemu-user (scripts/test-arm64.sh)"
+arm64_start=$SECONDS
+bash scripts/test-arm64.sh
+echo "arm64 stage: $((SECONDS - arm64_start)) s"

@@ -475,14 +475,16 @@ void report_mismatch(const Options& o, const Case& c, const Cell& cell, const Re
                 exact = &from_dump;
                 exact_from = "--expected-dir, whose file has the golden hash";
             } else if (same_shape) {
-                // Not the expectation, but a known-good build's output: where this build differs
-                // from it, or that the expectation differs from both.
+                // Not the expectation, but another build's output: where this build differs from
+                // it, or that this build renders it exactly and only the expected hash differs.
                 const ImageDiff d = compare_images(b.channels, from_dump.channels, b.count);
                 std::printf("    %s has hash %s, not the golden hash; against it: %s\n",
                             file.c_str(), hash_hex(from_dump.hash()).c_str(), describe(d).c_str());
-                if (d.equal())
-                    std::printf("    this build renders that file bit for bit: the expectation "
-                                "differs from both\n");
+                if (d.equal()) {
+                    std::printf("    this build renders that file bit for bit: the expected hash "
+                                "differs from both builds' output\n");
+                    return;
+                }
             } else {
                 std::printf("    %s has another shape, not used\n", file.c_str());
             }
@@ -504,7 +506,7 @@ void report_mismatch(const Options& o, const Case& c, const Cell& cell, const Re
 
     // 2. Only the hash and the preview are committed: compare the previews.
     std::printf("    no exact expected buffer: the reference cell differs as well, so the output "
-                "itself changed\n");
+                "itself changed (or the expectation)\n");
     const fs::path committed = o.golden_dir / "png" / (c.name + "." + b.name + ".png");
     const std::optional<Preview> expected = b.ids ? std::nullopt : read_preview(committed);
     if (!expected) {

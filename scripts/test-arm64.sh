@@ -78,9 +78,14 @@ if [ -z "$(find "$cache/lists" -maxdepth 1 -name '*Packages*' -mtime -1 -print -
   $SUDO apt-get "${apt_arm64[@]}" update -qq
 fi
 plan=$(apt-get "${apt_arm64[@]}" -s install --no-install-recommends "${arm64_packages[@]}")
-# One line per package of the closure: name version architecture.
-closure=$(sed -n 's/^Inst \([^ ]*\) (\([^ ]*\) .*\[\([a-z0-9]*\)\])$/\1 \2 \3/p' <<<"$plan" | sort)
-[ -n "$closure" ] || { echo "arm64: apt resolved no packages:" >&2; echo "$plan" >&2; exit 1; }
+# One line per package of the closure, "name version architecture", from apt's lines
+# "Inst NAME (VERSION ARCHIVES [ARCH])", some with a trailing "[]".
+closure=$(sed -n 's/^Inst \([^ ]*\) (\([^ ]*\) [^[]*\[\([a-z0-9]*\)\]).*$/\1 \2 \3/p' <<<"$plan" | sort)
+if [ -z "$closure" ] || [ "$(wc -l <<<"$closure")" -ne "$(grep -c '^Inst ' <<<"$plan")" ]; then
+  echo "arm64: could not read apt's plan for the arm64 packages:" >&2
+  echo "$plan" >&2
+  exit 1
+fi
 if [ "$(cat "$sysroot/.packages" 2>/dev/null)" != "$closure" ]; then
   step "downloading $(wc -l <<<"$closure") arm64 packages into $cache/archives"
   $SUDO apt-get "${apt_arm64[@]}" install -y -qq --download-only --no-install-recommends \

@@ -71,11 +71,12 @@ apt_arm64=(-o APT::Architecture=arm64 -o APT::Architectures::=arm64
            -o Dir::State::status="$cache/status" -o Dir::State::Lists="$cache/lists"
            -o Dir::Cache="$cache" -o Dir::Cache::archives="$cache/archives"
            -o Debug::NoLocking=1)
-# The package lists: fetched when missing or older than a day (a stale list names files the
-# mirror no longer has).
-if [ -z "$(find "$cache/lists" -maxdepth 1 -name '*Packages*' -mtime -1 -print -quit)" ]; then
+# The package lists: fetched when this script has not fetched them in the last day (a stale list
+# names files the mirror no longer has). apt dates the files as the mirror does, hence the stamp.
+if [ -z "$(find "$cache/lists.stamp" -mmin -1440 2>/dev/null)" ]; then
   step "apt update (arm64 lists in $cache)"
   $SUDO apt-get "${apt_arm64[@]}" update -qq
+  $SUDO touch "$cache/lists.stamp"
 fi
 plan=$(apt-get "${apt_arm64[@]}" -s install --no-install-recommends "${arm64_packages[@]}")
 # One line per package of the closure, "name version architecture", from apt's lines
@@ -180,4 +181,6 @@ if [ "$bench_rc" -ne 0 ] || ! grep -q '^VALID' "$build/bench-quick.log"; then
   exit 1
 fi
 
-echo "arm64 stage passed: $((SECONDS - stage_start)) s"
+# Wall time depends on what else the machine runs; the CPU time of the stage's processes does not.
+echo "arm64 stage passed: $((SECONDS - stage_start)) s wall; CPU (user, system) of its processes:" \
+     "$(times | tail -n 1); load average $(cut -d ' ' -f 1-3 /proc/loadavg)"

@@ -182,5 +182,6 @@ if [ "$bench_rc" -ne 0 ] || ! grep -q '^VALID' "$build/bench-quick.log"; then
 fi
 
 # Wall time depends on what else the machine runs; the CPU time of the stage's processes does not.
+times >"$build/stage-times.txt" # in this shell: a subshell's `times` would not count the children
 echo "arm64 stage passed: $((SECONDS - stage_start)) s wall; CPU (user, system) of its processes:" \
-     "$(times | tail -n 1); load average $(cut -d ' ' -f 1-3 /proc/loadavg)"
+     "$(tail -n 1 "$build/stage-times.txt"); load average $(cut -d ' ' -f 1-3 /proc/loadavg)"

@@ -6,7 +6,7 @@
 #      one on AArch64 unless -ffp-contract=off, even written as NEON vmulq + vaddq);
 #   2. the [simd] test of tests/test_core.cpp: the deterministic math on the NEON Lanes against
 #      the scalar functions, lane by lane, bit for bit;
-#   3. every golden case, all six buffers, in every cell of threads {1, 2, 3, 8} x {scalar, neon}
+#   3. every golden case, all seven buffers, in every cell of threads {1, 2, 3, 8} x {scalar, neon}
 #      (ssao_golden --matrix);
 #   4. the failure reports (tests/golden/reports_faults_test.cmake, as the x86-64 ctest runs it):
 #      a flipped bit in one AO value is named at its pixel, a flipped bit in one expected hash and

@@ -14,6 +14,9 @@ option(SSAO_BUILD_TESTS "Build the test suite" ON)
 option(SSAO_BUILD_BENCH "Build the benchmarks" ON)
 option(SSAO_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 option(SSAO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+set(SSAO_BUILD_PYTHON AUTO CACHE STRING
+    "The Python module (python/): AUTO = when pybind11 and NumPy are found, ON, OFF")
+set_property(CACHE SSAO_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -60,6 +63,7 @@ endif()
 if(SSAO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python) # after enable_testing(): it adds the pytest ctest
 
 # Exported CMake package: find_package(ssao) gives ssao::core, ssao::scenes, ssao::raster, ssao::ssao.
 install(EXPORT ssaoTargets NAMESPACE ssao:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ssao)

@@ -48,13 +48,20 @@ bool same_params(const SsaoParams& a, const SsaoParams& b) {
 }
 
 // The 15 fields of SsaoParams, as validate() names them.
-const std::set<std::string> kFields = {"method",         "radius",
-                                       "bias",           "falloff_power",
-                                       "samples",        "noise_size",
-                                       "seed",           "hemisphere",
-                                       "horizon_slices", "horizon_steps",
-                                       "horizon_spacing_power", "horizon_seed",
-                                       "blur",           "blur_size",
+const std::set<std::string> kFields = {"method",
+                                       "radius",
+                                       "bias",
+                                       "falloff_power",
+                                       "samples",
+                                       "noise_size",
+                                       "seed",
+                                       "hemisphere",
+                                       "horizon_slices",
+                                       "horizon_steps",
+                                       "horizon_spacing_power",
+                                       "horizon_seed",
+                                       "blur",
+                                       "blur_size",
                                        "blur_depth_tolerance"};
 
 const AoOption& row_of(const std::string& flag) {
@@ -295,6 +302,44 @@ TEST_CASE("options: a command line sets every field, and only the fields it name
     CHECK(o.given == std::set<std::string>{"samples"});
     // Negative numbers are values, not options.
     CHECK_THROWS_WITH(parse_ao({"--bias", "-0.5"}), Contains("--bias: -0.5 is out of range"));
+}
+
+TEST_CASE("options: keywords outside a command line set what the options set", "[options]") {
+    using ssao::options::ValueKind;
+    std::set<std::string> keywords;
+    ssao::options::AoOptions by_keyword;
+    std::vector<std::string> args;
+    for (const AoOption& r : ssao::options::ao_option_table()) {
+        const std::string k = ssao::options::keyword_of(r);
+        CHECK(keywords.insert(k).second);
+        CHECK(ssao::options::find_ao_option(k) == &r);
+        CHECK(k.find('-') == std::string::npos);
+        std::string flag = k;
+        std::replace(flag.begin(), flag.end(), '_', '-');
+        CHECK(r.flag == "--" + flag);
+        // Its kind is what its check accepts: an edge value, or any text for a flag.
+        CHECK((r.kind == ValueKind::flag) == r.value_name.empty());
+        const std::string value = r.kind == ValueKind::flag ? "" : r.edges.back();
+        ssao::options::set_ao_option(by_keyword, r, value);
+        args.push_back(r.flag);
+        if (r.kind != ValueKind::flag) args.push_back(value);
+    }
+    CHECK(keywords.count("blur_tolerance"));
+    CHECK(keywords.count("no_hemisphere"));
+    CHECK(row_of("--radius").kind == ValueKind::real);
+    CHECK(row_of("--samples").kind == ValueKind::integer);
+    CHECK(row_of("--seed").kind == ValueKind::integer);
+    CHECK(row_of("--blur").kind == ValueKind::choice);
+    const ssao::options::AoOptions by_flag = parse_ao(args);
+    CHECK(same_params(by_keyword.params, by_flag.params));
+    CHECK(by_keyword.given == kFields);
+    CHECK(ssao::options::find_ao_option("sample") == nullptr);
+    ssao::options::AoOptions o;
+    CHECK_THROWS_WITH(ssao::options::set_ao_option(o, row_of("--samples"), "0"),
+                      "samples: 0 is out of range 1..4096");
+    CHECK_THROWS_WITH(ssao::options::set_ao_option(o, row_of("--blur-tolerance"), "nan"),
+                      "blur_tolerance: 'nan' is not a finite number");
+    CHECK(o.given.empty());
 }
 
 TEST_CASE("tools: --help lists every option of the table with its range and default",

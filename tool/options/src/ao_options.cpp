@@ -52,6 +52,7 @@ AoOption number_row(const char* flag, const char* param, const char* section,
     row.param = param;
     row.section = section;
     row.value_name = value_name;
+    row.kind = std::is_floating_point_v<T> ? ValueKind::real : ValueKind::integer;
     row.help = help;
     row.range = range_text(b, value_name);
     row.default_text = default_text.empty() ? number_text(field(defaults)) : default_text;
@@ -80,6 +81,7 @@ AoOption choice_row(const char* flag, const char* param, const char* section,
     row.param = param;
     row.section = section;
     row.value_name = value_name;
+    row.kind = ValueKind::choice;
     row.help = help;
     for (const E v : values) {
         row.range += (row.range.empty() ? "" : "|") + std::string(to_string(v));
@@ -152,7 +154,8 @@ std::vector<AoOption> make_table() {
                            Bounds<int>{1, 64}, [](P& p) -> int& { return p.horizon.steps; }));
     t.push_back(number_row("--horizon-spacing", "horizon_spacing_power", kHorizon, "P",
                            "step k of K at R ((k + jitter) / K)^P: 1 uniform, 2 denser near F",
-                           Bounds<int>{1, 2}, [](P& p) -> int& { return p.horizon.spacing_power; }));
+                           Bounds<int>{1, 2},
+                           [](P& p) -> int& { return p.horizon.spacing_power; }));
     t.push_back(number_row("--horizon-seed", "horizon_seed", kHorizon, "S",
                            "seed of the per-pixel slice rotation and step jitter",
                            Bounds<uint64_t>{0, std::numeric_limits<uint64_t>::max()},
@@ -206,6 +209,26 @@ void add_ao_options(CLI::App& app, AoOptions& options) {
                 describe(row.help, row.range, row.default_text));
         opt->group(row.section);
     }
+}
+
+std::string keyword_of(const AoOption& row) {
+    std::string k = row.flag.substr(row.flag.find_first_not_of('-'));
+    for (char& c : k)
+        if (c == '-') c = '_';
+    return k;
+}
+
+const AoOption* find_ao_option(const std::string& keyword) {
+    for (const AoOption& row : ao_option_table())
+        if (keyword_of(row) == keyword) return &row;
+    return nullptr;
+}
+
+void set_ao_option(AoOptions& options, const AoOption& row, const std::string& text) {
+    const std::string why = row.check(text);
+    if (!why.empty()) throw Error(keyword_of(row) + ": " + why);
+    row.set(options.params, text);
+    options.given.insert(row.param);
 }
 
 } // namespace ssao::options

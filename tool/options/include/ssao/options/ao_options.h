@@ -19,11 +19,16 @@
 
 namespace ssao::options {
 
+// What a row's value is, for callers that hold typed values instead of command-line text (the
+// Python module): an integer, a float, one of the names in `range`, or a switch without a value.
+enum class ValueKind { integer, real, choice, flag };
+
 struct AoOption {
-    std::string flag;         // "--samples"
-    std::string param;        // the field as validate() names it: "samples"
-    std::string section;      // the help section: "Occlusion", "Seed method", "Blur"
-    std::string value_name;   // "N", "R", ...; empty for an option that takes no value
+    std::string flag;       // "--samples"
+    std::string param;      // the field as validate() names it: "samples"
+    std::string section;    // the help section: "Occlusion", "Seed method", "Blur"
+    std::string value_name; // "N", "R", ...; empty for an option that takes no value
+    ValueKind kind = ValueKind::flag;
     std::string help;         // what the field does
     std::string range;        // the accepted values, as the help and the messages print them
     std::string default_text; // the default, as the help prints it
@@ -54,5 +59,15 @@ struct AoOptions {
 
 // Registers every row of the table on `app`, each in its help section, setting `options`.
 void add_ao_options(CLI::App& app, AoOptions& options);
+
+// The table outside a command line (the Python module's keyword arguments): a row's keyword is
+// its flag without the dashes, '-' spelt '_' ("blur_tolerance", "no_hemisphere").
+std::string keyword_of(const AoOption& row);
+// The row of `keyword`, or nullptr.
+const AoOption* find_ao_option(const std::string& keyword);
+// What the option with the value `text` does on a command line: the same check, the same field
+// set, recorded in `options.given`. A flag's text is ignored. Throws ssao::Error
+// "KEYWORD: <why>" for a refused text ("samples: 0 is out of range 1..4096").
+void set_ao_option(AoOptions& options, const AoOption& row, const std::string& text);
 
 } // namespace ssao::options

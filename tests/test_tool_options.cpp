@@ -48,20 +48,13 @@ bool same_params(const SsaoParams& a, const SsaoParams& b) {
 }
 
 // The 15 fields of SsaoParams, as validate() names them.
-const std::set<std::string> kFields = {"method",
-                                       "radius",
-                                       "bias",
-                                       "falloff_power",
-                                       "samples",
-                                       "noise_size",
-                                       "seed",
-                                       "hemisphere",
-                                       "horizon_slices",
-                                       "horizon_steps",
-                                       "horizon_spacing_power",
-                                       "horizon_seed",
-                                       "blur",
-                                       "blur_size",
+const std::set<std::string> kFields = {"method",         "radius",
+                                       "bias",           "falloff_power",
+                                       "samples",        "noise_size",
+                                       "seed",           "hemisphere",
+                                       "horizon_slices", "horizon_steps",
+                                       "horizon_spacing_power", "horizon_seed",
+                                       "blur",           "blur_size",
                                        "blur_depth_tolerance"};
 
 const AoOption& row_of(const std::string& flag) {

@@ -39,7 +39,9 @@ FloatPlane plane_from_array(const py::handle& image, const std::string& what) {
                     std::string(py::str(a.attr("shape"))));
     if (a.shape(0) > 65536 || a.shape(1) > 65536)
         throw Error(what + ": at most 65536 pixels per side");
-    const auto values = py::array_t<float, py::array::forcecast>::ensure(a).unchecked<2>();
+    const auto converted =
+        py::array_t<float, py::array::forcecast>::ensure(a); // owns the converted data
+    const auto values = converted.unchecked<2>();
     const int h = int(values.shape(0)), w = int(values.shape(1));
     FloatPlane plane(w, h, 0.0f);
     for (int y = 0; y < h; ++y)

@@ -19,7 +19,9 @@ glm::vec3 vec3_of(const py::handle& obj, const char* what) {
     if (a.ndim() != 1 || a.shape(0) != 3)
         throw Error(std::string(what) + ": expected three numbers, got shape " +
                     std::string(py::str(a.attr("shape"))));
-    const auto v = py::array_t<double, py::array::forcecast>::ensure(a).unchecked<1>();
+    const auto converted =
+        py::array_t<double, py::array::forcecast>::ensure(a); // owns the converted data
+    const auto v = converted.unchecked<1>();
     return glm::vec3(float(v(0)), float(v(1)), float(v(2)));
 }
 

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings.h"

@@ -50,7 +50,9 @@ py::array rows_of_three(const py::handle& obj, const char* what, const char* kin
 
 // Real (N, 3) values as float32 vectors: every value finite, and finite in float32.
 std::vector<glm::vec3> vectors_of(const py::array& a, const char* what) {
-    const auto v = py::array_t<double, py::array::forcecast>::ensure(a).template unchecked<2>();
+    const auto converted =
+        py::array_t<double, py::array::forcecast>::ensure(a); // owns the converted data
+    const auto v = converted.unchecked<2>();
     std::vector<glm::vec3> out(size_t(v.shape(0)));
     for (py::ssize_t i = 0; i < v.shape(0); ++i)
         for (py::ssize_t j = 0; j < 3; ++j) {
@@ -66,7 +68,9 @@ std::vector<glm::vec3> vectors_of(const py::array& a, const char* what) {
 }
 
 template <class I> std::vector<uint32_t> indices_of(const py::array& a, size_t vertex_count) {
-    const auto v = py::array_t<I, py::array::forcecast>::ensure(a).template unchecked<2>();
+    const auto converted =
+        py::array_t<I, py::array::forcecast>::ensure(a); // owns the converted data
+    const auto v = converted.template unchecked<2>();
     std::vector<uint32_t> out;
     out.reserve(size_t(v.shape(0)) * 3);
     for (py::ssize_t i = 0; i < v.shape(0); ++i)
@@ -83,19 +87,14 @@ template <class I> std::vector<uint32_t> indices_of(const py::array& a, size_t v
     return out;
 }
 
-// Unit normals as load_mesh makes them from a file's (scenes/src/vector_math.h: divided by the
-// length in double, rounded to float); a zero normal has no direction and is refused.
-std::vector<glm::vec3> unit_normals(const std::vector<glm::vec3>& n) {
-    std::vector<glm::vec3> out(n.size());
-    for (size_t i = 0; i < n.size(); ++i) {
-        const double x = n[i].x, y = n[i].y, z = n[i].z;
-        const double len2 = x * x + y * y + z * z;
-        if (!(len2 > 0.0))
-            throw Error("normals[" + std::to_string(i) + "] is zero: a normal needs a direction");
-        const double len = std::sqrt(len2);
-        out[i] = glm::vec3(float(x / len), float(y / len), float(z / len));
-    }
-    return out;
+// Normals are used as given (the rasterizer normalizes the interpolated normal of each pixel, so
+// load_mesh's unit normals passed back render the same bits); a zero one has no direction.
+std::vector<glm::vec3> nonzero(std::vector<glm::vec3> n) {
+    for (size_t i = 0; i < n.size(); ++i)
+        if (n[i].x == 0.0f && n[i].y == 0.0f && n[i].z == 0.0f)
+            throw Error("normals[" + std::to_string(i) +
+                        "] is (0, 0, 0): a normal needs a direction");
+    return n;
 }
 
 Mesh mesh_from_arrays(const py::object& vertices, const py::object& indices,
@@ -113,7 +112,7 @@ Mesh mesh_from_arrays(const py::object& vertices, const py::object& indices,
     } else {
         const py::array n = rows_of_three(normals, "normals", "fiu", "real numbers",
                                           py::ssize_t(mesh.positions.size()));
-        mesh.normals = unit_normals(vectors_of(n, "normals"));
+        mesh.normals = nonzero(vectors_of(n, "normals"));
     }
     return mesh;
 }
@@ -144,7 +143,8 @@ Mesh(vertices, indices, normals=None)
   vertices: (N, 3) real numbers (float32; other real dtypes are converted), all finite
   indices:  (M, 3) integers, each in 0..N-1 (converted to uint32)
   normals:  None (area-weighted vertex normals, as load_mesh gives a file without normals) or
-            (N, 3) non-zero vectors, normalized as load_mesh normalizes a file's
+            (N, 3) finite, non-zero vectors, used as given (each pixel's interpolated normal is
+            normalized)
 Raises ssao.Error (a ValueError) naming the array and its first bad element, TypeError for a dtype
 that is not real (or not integer, for indices).)")
         .def(py::init(&mesh_from_arrays), py::arg("vertices"), py::arg("indices"),

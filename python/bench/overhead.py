@@ -1,0 +1,96 @@
+"""What a render costs through Python: ssao.render against the C++ render_frame, side by side.
+
+    PYTHONPATH=build/python:build/python/bench /usr/bin/python3 python/bench/overhead.py \
+        [VIEW] [--width W] [--height H] [--runs N] [--threads T]
+
+Both sides render the same Mesh and Camera objects with the same parameters (the option table's
+defaults, the scene's radius) in this one process, in alternating order; the C++ side is timed in
+C++ around render_frame (python/bench/native_timer.cpp), the Python side with time.perf_counter
+around the ssao.render call (parameter handling, frame allocation, the GIL released and taken
+back). Two forms: a new frame per call, and renders into one reused frame. Prints the median
+(and the minimum) of each and the Python side's overhead. Not a test: it asserts nothing.
+"""
+
+import argparse
+import os
+import platform
+import statistics
+import subprocess
+import time
+
+import ssao
+import _ssao_bench
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def cpu_name():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def commit():
+    r = subprocess.run(["git", "-C", HERE, "rev-parse", "--short", "HEAD"], capture_output=True,
+                       text=True)
+    dirty = subprocess.run(["git", "-C", HERE, "status", "--porcelain", "--untracked-files=no"],
+                           capture_output=True, text=True).stdout.strip()
+    return (r.stdout.strip() or "unknown") + (" (modified)" if dirty else "")
+
+
+def python_ms(mesh, camera, threads, frame=None):
+    t0 = time.perf_counter()
+    result = ssao.render(mesh, camera, threads=threads, out=frame)
+    t1 = time.perf_counter()
+    del result  # a new frame is freed after the clock stops, as the C++ side's
+    return (t1 - t0) * 1e3
+
+
+def main():
+    default_view = os.path.join(HERE, "..", "..", "..", "shared", "meshes", "sponza.view")
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("view", nargs="?", default=os.path.normpath(default_view))
+    ap.add_argument("--width", type=int, default=1920)
+    ap.add_argument("--height", type=int, default=1080)
+    ap.add_argument("--runs", type=int, default=9, help="timed renders per side and form")
+    ap.add_argument("--threads", type=int, default=os.cpu_count())
+    a = ap.parse_args()
+
+    mesh, camera = ssao.load_view(a.view)
+    camera.width, camera.height = a.width, a.height
+    t = a.threads
+    reused_py, reused_cxx = ssao.Frame(), _ssao_bench.Reused()
+    forms = {
+        "new frame per call": (lambda: _ssao_bench.render_frame_ms(mesh, camera, t),
+                               lambda: python_ms(mesh, camera, t)),
+        "reused frame": (lambda: _ssao_bench.render_frame_reused_ms(mesh, camera, t, reused_cxx),
+                         lambda: python_ms(mesh, camera, t, reused_py)),
+    }
+    # Same bits on both sides (the Python frame against a C++ render through the tool's path).
+    frame = ssao.render(mesh, camera, threads=t)
+    print(f"{os.path.basename(a.view)} {a.width}x{a.height}, {mesh.triangle_count} triangles, "
+          f"{t} threads, kernel {frame.kernel}, default parameters; {a.runs} runs per cell, "
+          f"alternating order")
+    print(f"machine: {cpu_name()}, {os.cpu_count()} cores; commit {commit()}")
+    print(f"{'form':<20} {'C++ render_frame ms':>22} {'Python ssao.render ms':>23} "
+          f"{'overhead':>9}")
+    for name, (cxx, py) in forms.items():
+        cxx(), py()  # warm-up: first-touch pages, thread pools
+        c, p = [], []
+        for i in range(a.runs):
+            if i % 2:
+                p.append(py()), c.append(cxx())
+            else:
+                c.append(cxx()), p.append(py())
+        mc, mp = statistics.median(c), statistics.median(p)
+        print(f"{name:<20} {mc:>10.2f} (min {min(c):7.2f}) {mp:>11.2f} (min {min(p):7.2f}) "
+              f"{(mp / mc - 1) * 100:>+8.1f}%")
+
+
+if __name__ == "__main__":
+    main()

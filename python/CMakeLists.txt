@@ -34,15 +34,16 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND OR NOT _ssao_numpy_rc EQUAL 0)
 endif()
 message(STATUS "Python module ssao: for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
-set(SSAO_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "PYTHONPATH of the built module")
+# For scripts/sanitize.sh: whether the module is configured, and for which interpreter.
 set(SSAO_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the module's interpreter")
 # Python's own layout (not the multiarch libdir): /usr/local/lib/python3.11/dist-packages is on
 # Debian's sys.path.
 set(SSAO_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
     CACHE STRING "Where cmake --install puts the ssao package (relative: under the prefix)")
 
-pybind11_add_module(ssao_python MODULE NO_EXTRAS src/module.cpp src/arrays.cpp src/mesh.cpp src/camera.cpp
-                    src/frame.cpp src/golden.cpp)
+# NO_EXTRAS: no LTO or stripping; the module is compiled with the project's flags like the rest.
+pybind11_add_module(ssao_python MODULE NO_EXTRAS src/module.cpp src/arrays.cpp src/mesh.cpp
+                    src/camera.cpp src/frame.cpp src/golden.cpp)
 set_target_properties(ssao_python PROPERTIES OUTPUT_NAME _ssao
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ssao)
 target_link_libraries(ssao_python PRIVATE ssao_io ssao_options ssao::ssao ssao::scenes

@@ -10,7 +10,7 @@ packages=(
   clang libclang-rt-14-dev clang-format
   libegl-dev libgl1-mesa-dri libegl-mesa0 libepoxy-dev
   gnuplot-nox
-  pybind11-dev python3-pybind11 python3-numpy python3-pytest
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

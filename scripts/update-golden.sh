@@ -5,6 +5,8 @@
 #      disagrees, and rewrites both; then the whole determinism matrix must pass against them.
 #   2. tests/consumer/golden/: the example consumer's goldens, through its ssao_golden_update
 #      target against a freshly installed package.
+#   3. examples/python/golden/: the Python example project's goldens, through its
+#      record_goldens.py --overwrite with the built module.
 # The result is a diff to review (the hashes, and the previews where they changed) and commit.
 # Build folder: $SSAO_GOLDEN_BUILD (default: build, the README's).
 set -euo pipefail
@@ -26,8 +28,12 @@ cmake --install "$build" --prefix "$prefix" >/dev/null
 cmake -S tests/consumer -B "$build"/consumer -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$build"/consumer --target ssao_golden_update
 
+py=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build"/CMakeCache.txt)
+PYTHONPATH="$build"/python PYTHONDONTWRITEBYTECODE=1 "$py" examples/python/record_goldens.py --overwrite
+
 echo
-git --no-pager diff --stat -- tests/golden tests/consumer/golden
+git --no-pager diff --stat -- tests/golden tests/consumer/golden examples/python/golden
 git --no-pager diff -- tests/golden/expected.txt
-echo "Review this diff and the changed previews in tests/golden/png/, then commit tests/golden/"
-echo "and tests/consumer/golden/ (git add -f for new .exr files: .gitignore ignores *.exr there)."
+echo "Review this diff and the changed previews in tests/golden/png/, then commit tests/golden/,"
+echo "tests/consumer/golden/ and examples/python/golden/ (git add -f for new .exr files: .gitignore"
+echo "ignores *.exr there)."

@@ -1,7 +1,6 @@
 // ssao.Frame (the buffers of a render as NumPy views, hashes, timings) and ssao._render: the AO
 // parameters go through the tools' option table (tool/options/), so names, defaults and checks are
 // those of `ssao render`.
-#include <atomic>
 #include <charconv>
 #include <string>
 
@@ -106,19 +105,17 @@ SimdPath path_of(const std::string& path) {
     }
 }
 
-// Clears the frame's busy flag however the render ends.
-struct BusyGuard {
-    std::atomic<bool>& busy;
-    ~BusyGuard() { busy = false; }
-};
-
 py::object render(const Mesh& mesh, const Camera& camera, const py::dict& params,
                   const py::object& threads, const std::string& path, py::object out) {
     const SsaoParams p = ao_options_of(params).for_scene(mesh);
     validate_camera(camera);
     const SimdPath simd = path_of(path);
     const int t = threads_of(threads);
-    if (out.is_none()) out = py::cast(new PyFrame(), py::return_value_policy::take_ownership);
+    if (out.is_none())
+        out = py::cast(new PyFrame(), py::return_value_policy::take_ownership);
+    else if (!py::isinstance<PyFrame>(out))
+        throw py::type_error("out: expected an ssao.Frame or None, got " +
+                             std::string(py::str(py::type::handle_of(out).attr("__name__"))));
     PyFrame& f = out.cast<PyFrame&>();
     const int w = f.frame.gbuffer.width(), h = f.frame.gbuffer.height();
     // Arrays may view the frame's buffers: a render of another size would reallocate them under
@@ -127,8 +124,7 @@ py::object render(const Mesh& mesh, const Camera& camera, const py::dict& params
         throw Error("out: the frame is " + std::to_string(w) + "x" + std::to_string(h) +
                     ", the camera " + std::to_string(camera.width) + "x" +
                     std::to_string(camera.height) + "; a frame is reused at its first size only");
-    if (f.busy.exchange(true)) throw std::runtime_error("out: the frame is being rendered into");
-    BusyGuard guard{f.busy};
+    const FrameUse use(f, "out");
     const Camera cam = camera; // another Python thread may change `camera` while this one renders
     {
         py::gil_scoped_release release;

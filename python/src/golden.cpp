@@ -28,10 +28,10 @@ golden::NamedBuffer buffer_of(const PyFrame& f, const std::string& name) {
 
 // (matched, message): the buffer against the EXR file `golden`, every bit when `tolerance` is
 // None; on a mismatch the difference image is written to `diff`, on a match a stale one removed.
-py::tuple check_buffer(const PyFrame& f, const std::string& name,
-                       const std::filesystem::path& golden, std::optional<float> tolerance,
-                       const std::filesystem::path& diff) {
+py::tuple check_buffer(PyFrame& f, const std::string& name, const std::filesystem::path& golden,
+                       std::optional<float> tolerance, const std::filesystem::path& diff) {
     const golden::NamedBuffer b = buffer_of(f, name);
+    const FrameUse use(f, "ssao.testing");
     golden::FileCheck r;
     {
         py::gil_scoped_release release;
@@ -40,15 +40,15 @@ py::tuple check_buffer(const PyFrame& f, const std::string& name,
     return py::make_tuple(r.matched, r.message);
 }
 
-void write_buffer_exr(const PyFrame& f, const std::string& name,
-                      const std::filesystem::path& path) {
+void write_buffer_exr(PyFrame& f, const std::string& name, const std::filesystem::path& path) {
     const golden::NamedBuffer b = buffer_of(f, name);
+    const FrameUse use(f, "ssao.testing");
     io::write_exr(path, b.channels, b.count);
 }
 
-void write_buffer_png(const PyFrame& f, const std::string& name,
-                      const std::filesystem::path& path) {
+void write_buffer_png(PyFrame& f, const std::string& name, const std::filesystem::path& path) {
     const golden::NamedBuffer b = buffer_of(f, name);
+    const FrameUse use(f, "ssao.testing");
     if (b.count != 1) throw Error(name + ": a PNG preview takes one channel");
     io::write_png_grey(path, *b.channels[0]);
 }

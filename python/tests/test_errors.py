@@ -136,6 +136,7 @@ def test_numpy_scalars_are_numbers(small_scene):
     ({"threads": 0}, ssao.Error, "threads: 0 is out of range 1..1024"),
     ({"threads": 1.5}, TypeError, "threads: expected int, got float 1.5"),
     ({"path": "avx9"}, ssao.Error, "path: "),
+    ({"out": "frame"}, TypeError, "out: expected an ssao.Frame or None, got str"),
 ])
 def test_bad_threads_and_path(small_scene, kwargs, error, message):
     with pytest.raises(error, match=message):

@@ -49,6 +49,8 @@ template <glm::vec3 Camera::*Field> void vec3_property(py::class_<Camera>& c, co
 
 void bind_camera(py::module_& m) {
     const Camera d;
+    // The defaults as the signature shows them: 0.1, not the float's 0.10000000149011612.
+    const std::string fovy = text(d.fovy_deg), near = text(d.near), far = text(d.far);
     py::class_<Camera> c(m, "Camera", R"(A camera with glm::lookAt / glm::perspective conventions.
 
 Camera(eye, target, up, fovy_deg, near, far, width, height): every argument is also a settable
@@ -65,9 +67,9 @@ Values are checked by validate() and by render(), which raise ssao.Error naming 
               return cam;
           }),
           py::arg("eye") = tuple_of(d.eye), py::arg("target") = tuple_of(d.target),
-          py::arg("up") = tuple_of(d.up), py::arg("fovy_deg") = d.fovy_deg,
-          py::arg("near") = d.near, py::arg("far") = d.far, py::arg("width") = d.width,
-          py::arg("height") = d.height);
+          py::arg("up") = tuple_of(d.up), py::arg_v("fovy_deg", d.fovy_deg, fovy.c_str()),
+          py::arg_v("near", d.near, near.c_str()), py::arg_v("far", d.far, far.c_str()),
+          py::arg("width") = d.width, py::arg("height") = d.height);
     vec3_property<&Camera::eye>(c, "eye");
     vec3_property<&Camera::target>(c, "target");
     vec3_property<&Camera::up>(c, "up");

@@ -34,11 +34,12 @@ echo "sanitizer run skips [heavy]: ${heavy:-(none)}"
 ctest --test-dir "$build/tests" --output-on-failure -j"$jobs" -E "^(golden|tool)\.${heavy:+|$heavy}"
 
 # The Python module's pytest suite (python/tests) on the instrumented module and tool. The
-# interpreter is not instrumented, so the ASan runtime is preloaded; what Python itself leaves
-# allocated at exit is not ours, hence no leak check in this run only.
+# interpreter is not instrumented, so the ASan runtime is preloaded, with libstdc++ (ASan finds
+# __cxa_throw only in a library loaded before it); what Python itself leaves allocated at exit is
+# not ours, hence no leak check in this run only.
 if $python_built; then
   py=$(sed -n 's/^SSAO_PYTHON_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
-  LD_PRELOAD=$(${CXX:-g++} -print-file-name=libasan.so) \
+  LD_PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libstdc++.so)" \
     ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 PYTHONPATH="$build/python" \
     PYTHONDONTWRITEBYTECODE=1 SSAO_CLI="$build/tool/ssao" \
     SSAO_TEST_OUTPUT_DIR="$build/tests/output/python" \

@@ -97,16 +97,17 @@ int threads_of(const py::object& threads) {
     return options::parse_number("threads", text, options::kThreadBounds);
 }
 
-SimdPath path_of(const std::string& path) {
+SimdPath path_of(const py::object& path) {
+    if (!PyUnicode_Check(path.ptr())) wrong_type("path", ValueKind::choice, path);
     try {
-        return resolve_simd_path(parse_simd_path(path));
+        return resolve_simd_path(parse_simd_path(path.cast<std::string>()));
     } catch (const Error& e) {
         throw Error("path: " + std::string(e.what()));
     }
 }
 
 py::object render(const Mesh& mesh, const Camera& camera, const py::dict& params,
-                  const py::object& threads, const std::string& path, py::object out) {
+                  const py::object& threads, const py::object& path, py::object out) {
     const SsaoParams p = ao_options_of(params).for_scene(mesh);
     validate_camera(camera);
     const SimdPath simd = path_of(path);

@@ -135,7 +135,8 @@ def test_numpy_scalars_are_numbers(small_scene):
 @pytest.mark.parametrize("kwargs, error, message", [
     ({"threads": 0}, ssao.Error, "threads: 0 is out of range 1..1024"),
     ({"threads": 1.5}, TypeError, "threads: expected int, got float 1.5"),
-    ({"path": "avx9"}, ssao.Error, "path: "),
+    ({"path": "avx9"}, ssao.Error, "path: unknown SIMD path 'avx9'"),
+    ({"path": 2}, TypeError, "path: expected str, got int 2"),
     ({"out": "frame"}, TypeError, "out: expected an ssao.Frame or None, got str"),
 ])
 def test_bad_threads_and_path(small_scene, kwargs, error, message):

@@ -2,8 +2,10 @@
 // Camera objects of the ssao module (pybind11 shares the types between the two modules), with the
 // parameters ssao.render uses when none is given (the option table's defaults, the scene's radius).
 #include <chrono>
+#include <utility>
 
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include "ssao/ao/pipeline.h"
 #include "ssao/options/ao_options.h"
@@ -31,6 +33,7 @@ ssao::SsaoParams defaults_for(const ssao::Mesh& mesh) {
 PYBIND11_MODULE(_ssao_bench, m) {
     py::class_<Reused>(m, "Reused").def(py::init<>());
     // A new Frame and workspace per call, as ssao.render(mesh, camera) without `out`.
+    // Each returns (wall ms of the call, ms of its three passes as the frame times them).
     m.def("render_frame_ms", [](const ssao::Mesh& mesh, const ssao::Camera& camera, int threads) {
         const ssao::SsaoParams p = defaults_for(mesh);
         py::gil_scoped_release release;
@@ -38,7 +41,7 @@ PYBIND11_MODULE(_ssao_bench, m) {
         const ssao::Frame f =
             ssao::render_frame(mesh, camera, p, ssao::SimdPath::automatic, threads);
         const double t1 = now_ms();
-        return t1 - t0;
+        return std::make_pair(t1 - t0, f.raster_ms + f.ssao_ms + f.blur_ms);
     });
     // Into `reused`, as ssao.render(mesh, camera, out=frame).
     m.def("render_frame_reused_ms",
@@ -49,6 +52,7 @@ PYBIND11_MODULE(_ssao_bench, m) {
               ssao::render_frame(mesh, camera, p, ssao::SimdPath::automatic, threads, reused.frame,
                                  reused.workspace);
               const double t1 = now_ms();
-              return t1 - t0;
+              const ssao::Frame& f = reused.frame;
+              return std::make_pair(t1 - t0, f.raster_ms + f.ssao_ms + f.blur_ms);
           });
 }

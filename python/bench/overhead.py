@@ -7,8 +7,11 @@ Both sides render the same Mesh and Camera objects with the same parameters (the
 defaults, the scene's radius) in this one process, in alternating order; the C++ side is timed in
 C++ around render_frame (python/bench/native_timer.cpp), the Python side with time.perf_counter
 around the ssao.render call (parameter handling, frame allocation, the GIL released and taken
-back). Two forms: a new frame per call, and renders into one reused frame. Prints the median
-(and the minimum) of each and the Python side's overhead. Not a test: it asserts nothing.
+back). Two forms: a new frame per call, and renders into one reused frame. Prints the medians of
+each side's wall time, the Python side's overhead (of the medians, and the median of the ratios
+of each C++/Python pair), and the median time each call spends outside the three passes it
+renders: the part the binding could add to, measured in the same call and so far less noisy on
+a shared machine than the wall times. Not a test: it asserts nothing.
 """
 
 import argparse
@@ -44,11 +47,13 @@ def commit():
 
 
 def python_ms(mesh, camera, threads, frame=None):
+    """(wall ms of the ssao.render call, ms of its three passes as the frame times them)."""
     t0 = time.perf_counter()
     result = ssao.render(mesh, camera, threads=threads, out=frame)
     t1 = time.perf_counter()
+    passes = result.timings["total"]
     del result  # a new frame is freed after the clock stops, as the C++ side's
-    return (t1 - t0) * 1e3
+    return (t1 - t0) * 1e3, passes
 
 
 def main():
@@ -57,7 +62,7 @@ def main():
     ap.add_argument("view", nargs="?", default=os.path.normpath(default_view))
     ap.add_argument("--width", type=int, default=1920)
     ap.add_argument("--height", type=int, default=1080)
-    ap.add_argument("--runs", type=int, default=9, help="timed renders per side and form")
+    ap.add_argument("--runs", type=int, default=15, help="timed renders per side and form")
     ap.add_argument("--threads", type=int, default=os.cpu_count())
     a = ap.parse_args()
 
@@ -71,14 +76,16 @@ def main():
         "reused frame": (lambda: _ssao_bench.render_frame_reused_ms(mesh, camera, t, reused_cxx),
                          lambda: python_ms(mesh, camera, t, reused_py)),
     }
-    # Same bits on both sides (the Python frame against a C++ render through the tool's path).
     frame = ssao.render(mesh, camera, threads=t)
     print(f"{os.path.basename(a.view)} {a.width}x{a.height}, {mesh.triangle_count} triangles, "
-          f"{t} threads, kernel {frame.kernel}, default parameters; {a.runs} runs per cell, "
-          f"alternating order")
-    print(f"machine: {cpu_name()}, {os.cpu_count()} cores; commit {commit()}")
-    print(f"{'form':<20} {'C++ render_frame ms':>22} {'Python ssao.render ms':>23} "
-          f"{'overhead':>9}")
+          f"{t} threads, kernel {frame.kernel}, default parameters; {a.runs} runs per side and "
+          f"form, C++ and Python alternating")
+    print(f"machine: {cpu_name()}, {os.cpu_count()} cores, load average "
+          f"{os.getloadavg()[0]:.1f}; commit {commit()}")
+    print("medians in ms; 'outside' = the call's wall time minus its three passes (raster, ssao, "
+          "blur), i.e. what the call adds around the rendering")
+    print(f"{'form':<20} {'C++ wall':>9} {'Python wall':>12} {'overhead':>9} "
+          f"{'paired':>8} {'C++ outside':>12} {'Python outside':>15}")
     for name, (cxx, py) in forms.items():
         cxx(), py()  # warm-up: first-touch pages, thread pools
         c, p = [], []
@@ -87,9 +94,13 @@ def main():
                 p.append(py()), c.append(cxx())
             else:
                 c.append(cxx()), p.append(py())
-        mc, mp = statistics.median(c), statistics.median(p)
-        print(f"{name:<20} {mc:>10.2f} (min {min(c):7.2f}) {mp:>11.2f} (min {min(p):7.2f}) "
-              f"{(mp / mc - 1) * 100:>+8.1f}%")
+        mc = statistics.median(w for w, _ in c)
+        mp = statistics.median(w for w, _ in p)
+        paired = statistics.median(pw / cw for (cw, _), (pw, _) in zip(c, p))
+        oc = statistics.median(w - passes for w, passes in c)
+        op = statistics.median(w - passes for w, passes in p)
+        print(f"{name:<20} {mc:>9.2f} {mp:>12.2f} {(mp / mc - 1) * 100:>+8.1f}% "
+              f"{(paired - 1) * 100:>+7.1f}% {oc:>12.3f} {op:>15.3f}")
 
 
 if __name__ == "__main__":

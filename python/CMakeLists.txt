@@ -43,7 +43,7 @@ set(SSAO_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION
 
 # NO_EXTRAS: no LTO or stripping; the module is compiled with the project's flags like the rest.
 pybind11_add_module(ssao_python MODULE NO_EXTRAS src/module.cpp src/arrays.cpp src/mesh.cpp
-                    src/camera.cpp src/frame.cpp src/golden.cpp)
+                    src/camera.cpp src/frame.cpp src/golden.cpp src/bench_hooks.cpp)
 set_target_properties(ssao_python PROPERTIES OUTPUT_NAME _ssao
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ssao)
 target_link_libraries(ssao_python PRIVATE ssao_io ssao_options ssao::ssao ssao::scenes
@@ -66,7 +66,4 @@ if(SSAO_BUILD_TESTS)
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SSAO_CLI=$<TARGET_FILE:ssao_cli>;SSAO_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/tests/output/python;PYTHONDONTWRITEBYTECODE=1")
-endif()
-if(SSAO_BUILD_BENCH)
-  add_subdirectory(bench)
 endif()

@@ -1,11 +1,12 @@
 """What a render costs through Python: ssao.render against the C++ render_frame, side by side.
 
-    PYTHONPATH=build/python:build/python/bench /usr/bin/python3 python/bench/overhead.py \
+    PYTHONPATH=build/python /usr/bin/python3 python/bench/overhead.py \
         [VIEW] [--width W] [--height H] [--runs N] [--threads T]
 
 Both sides render the same Mesh and Camera objects with the same parameters (the option table's
 defaults, the scene's radius) in this one process, in alternating order; the C++ side is timed in
-C++ around render_frame (python/bench/native_timer.cpp), the Python side with time.perf_counter
+C++ around render_frame, in the module's own copy of the library (ssao._ssao._time_render_frame,
+python/src/bench_hooks.cpp), the Python side with time.perf_counter
 around the ssao.render call (parameter handling, frame allocation, the GIL released and taken
 back). Two forms: a new frame per call, and renders into one reused frame. Prints the medians of
 each side's wall time, the Python side's overhead (of the medians, and the median of the ratios
@@ -22,7 +23,6 @@ import subprocess
 import time
 
 import ssao
-import _ssao_bench
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -69,11 +69,12 @@ def main():
     mesh, camera = ssao.load_view(a.view)
     camera.width, camera.height = a.width, a.height
     t = a.threads
-    reused_py, reused_cxx = ssao.Frame(), _ssao_bench.Reused()
+    reused_py, reused_cxx = ssao.Frame(), ssao.Frame()
+    cxx_ms = ssao._ssao._time_render_frame
     forms = {
-        "new frame per call": (lambda: _ssao_bench.render_frame_ms(mesh, camera, t),
+        "new frame per call": (lambda: cxx_ms(mesh, camera, t, None),
                                lambda: python_ms(mesh, camera, t)),
-        "reused frame": (lambda: _ssao_bench.render_frame_reused_ms(mesh, camera, t, reused_cxx),
+        "reused frame": (lambda: cxx_ms(mesh, camera, t, reused_cxx),
                          lambda: python_ms(mesh, camera, t, reused_py)),
     }
     frame = ssao.render(mesh, camera, threads=t)

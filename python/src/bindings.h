@@ -28,9 +28,10 @@ py::array plane_view(Plane<uint32_t>& plane, py::handle owner);
 // it in errors.
 FloatPlane plane_from_array(const py::handle& image, const std::string& what);
 
-void bind_mesh(py::module_& m);   // Mesh, load_mesh, builtin_mesh
-void bind_camera(py::module_& m); // Camera, load_view
-void bind_frame(py::module_& m);  // Frame, _render, ao_options
-void bind_images(py::module_& m); // write_png, write_exr, the golden helpers of ssao.testing
+void bind_mesh(py::module_& m);        // Mesh, load_mesh, builtin_mesh
+void bind_camera(py::module_& m);      // Camera, load_view
+void bind_frame(py::module_& m);       // Frame, _render, ao_options
+void bind_images(py::module_& m);      // write_png, write_exr, the golden helpers of ssao.testing
+void bind_bench_hooks(py::module_& m); // _time_render_frame, for python/bench/overhead.py
 
 } // namespace ssao::python

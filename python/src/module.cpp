@@ -11,4 +11,5 @@ PYBIND11_MODULE(_ssao, m) {
     ssao::python::bind_camera(m);
     ssao::python::bind_frame(m);
     ssao::python::bind_images(m);
+    ssao::python::bind_bench_hooks(m);
 }

@@ -6,6 +6,7 @@
 
 #include "bindings.h"
 #include "frame.h"
+#include "mesh.h"
 #include "ssao/options/ao_options.h"
 
 namespace ssao::python {
@@ -20,8 +21,9 @@ double now_ms() {
 // (wall ms of the render_frame call, ms of its three passes as the frame times them). `into`:
 // None renders a new frame (render_frame's first form), a Frame renders into it (the reusing
 // form, with its workspace).
-std::pair<double, double> time_render_frame(const Mesh& mesh, const Camera& camera, int threads,
+std::pair<double, double> time_render_frame(PyMesh& m, const Camera& camera, int threads,
                                             const py::object& into) {
+    const Mesh& mesh = m.mesh;
     const SsaoParams p = options::AoOptions{}.for_scene(mesh);
     if (into.is_none()) {
         py::gil_scoped_release release;

@@ -5,6 +5,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings.h"
+#include "mesh.h"
 #include "ssao/scenes/scene.h"
 
 namespace ssao::python {
@@ -94,7 +95,7 @@ Values are checked by validate() and by render(), which raise ssao.Error naming 
         [](const std::filesystem::path& path) {
             require_file(path);
             Scene scene = load_scene(path);
-            return py::make_tuple(std::move(scene.mesh), scene.camera);
+            return py::make_tuple(PyMesh{std::move(scene.mesh), {}}, scene.camera);
         },
         py::arg("path"),
         "Reads a .view file (../shared/meshes/VIEW_FORMAT.md) or a .scene file "

@@ -6,6 +6,7 @@
 
 #include "bindings.h"
 #include "frame.h"
+#include "mesh.h"
 #include "ssao/core/parallel.h"
 #include "ssao/options/ao_options.h"
 #include "ssao/options/cli.h"
@@ -89,6 +90,14 @@ options::AoOptions ao_options_of(const py::dict& params) {
     return o;
 }
 
+// AoOptions::for_scene with the mesh's cached default radius (the same value, default_radius).
+SsaoParams scene_params(const options::AoOptions& o, PyMesh& m) {
+    SsaoParams p = o.params;
+    if (!o.given.count("radius")) p.occlusion.radius = m.default_radius();
+    validate(p);
+    return p;
+}
+
 int threads_of(const py::object& threads) {
     if (threads.is_none()) return hardware_threads();
     if (is_bool(threads) || !PyIndex_Check(threads.ptr()))
@@ -106,9 +115,10 @@ SimdPath path_of(const py::object& path) {
     }
 }
 
-py::object render(const Mesh& mesh, const Camera& camera, const py::dict& params,
+py::object render(PyMesh& m, const Camera& camera, const py::dict& params,
                   const py::object& threads, const py::object& path, py::object out) {
-    const SsaoParams p = ao_options_of(params).for_scene(mesh);
+    const Mesh& mesh = m.mesh;
+    const SsaoParams p = scene_params(ao_options_of(params), m);
     validate_camera(camera);
     const SimdPath simd = path_of(path);
     const int t = threads_of(threads);

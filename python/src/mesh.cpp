@@ -11,6 +11,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings.h"
+#include "mesh.h"
 #include "ssao/scenes/scene.h"
 
 namespace ssao::python {
@@ -97,9 +98,10 @@ std::vector<glm::vec3> nonzero(std::vector<glm::vec3> n) {
     return n;
 }
 
-Mesh mesh_from_arrays(const py::object& vertices, const py::object& indices,
-                      const py::object& normals) {
-    Mesh mesh;
+PyMesh mesh_from_arrays(const py::object& vertices, const py::object& indices,
+                        const py::object& normals) {
+    PyMesh result;
+    Mesh& mesh = result.mesh;
     mesh.positions =
         vectors_of(rows_of_three(vertices, "vertices", "fiu", "real numbers"), "vertices");
     if (mesh.positions.size() > size_t(std::numeric_limits<uint32_t>::max()))
@@ -114,7 +116,7 @@ Mesh mesh_from_arrays(const py::object& vertices, const py::object& indices,
                                           py::ssize_t(mesh.positions.size()));
         mesh.normals = nonzero(vectors_of(n, "normals"));
     }
-    return mesh;
+    return result;
 }
 
 // A read-only (rows, 3) view of a mesh's vectors or triangles, keeping the mesh alive.
@@ -137,7 +139,7 @@ void require_file(const std::filesystem::path& path) {
 }
 
 void bind_mesh(py::module_& m) {
-    py::class_<Mesh>(m, "Mesh", R"(A triangle mesh in world space.
+    py::class_<PyMesh>(m, "Mesh", R"(A triangle mesh in world space.
 
 Mesh(vertices, indices, normals=None)
   vertices: (N, 3) real numbers (float32; other real dtypes are converted), all finite
@@ -152,7 +154,7 @@ that is not real (or not integer, for indices).)")
         .def_property_readonly(
             "vertices",
             [](py::object self) {
-                Mesh& mesh = self.cast<Mesh&>();
+                const Mesh& mesh = self.cast<PyMesh&>().mesh;
                 return rows_view(reinterpret_cast<const float*>(mesh.positions.data()),
                                  mesh.positions.size(), self);
             },
@@ -160,7 +162,7 @@ that is not real (or not integer, for indices).)")
         .def_property_readonly(
             "normals",
             [](py::object self) {
-                Mesh& mesh = self.cast<Mesh&>();
+                const Mesh& mesh = self.cast<PyMesh&>().mesh;
                 return rows_view(reinterpret_cast<const float*>(mesh.normals.data()),
                                  mesh.normals.size(), self);
             },
@@ -168,14 +170,16 @@ that is not real (or not integer, for indices).)")
         .def_property_readonly(
             "indices",
             [](py::object self) {
-                Mesh& mesh = self.cast<Mesh&>();
+                const Mesh& mesh = self.cast<PyMesh&>().mesh;
                 return rows_view(mesh.indices.data(), mesh.triangle_count(), self);
             },
             "(M, 3) uint32, read-only view")
         .def_property_readonly("vertex_count",
-                               [](const Mesh& mesh) { return mesh.positions.size(); })
-        .def_property_readonly("triangle_count", &Mesh::triangle_count)
-        .def("__repr__", [](const Mesh& mesh) {
+                               [](const PyMesh& m) { return m.mesh.positions.size(); })
+        .def_property_readonly("triangle_count",
+                               [](const PyMesh& m) { return m.mesh.triangle_count(); })
+        .def("__repr__", [](const PyMesh& m) {
+            const Mesh& mesh = m.mesh;
             return "<ssao.Mesh: " + std::to_string(mesh.positions.size()) + " vertices, " +
                    std::to_string(mesh.triangle_count()) + " triangles>";
         });
@@ -184,14 +188,19 @@ that is not real (or not integer, for indices).)")
         "load_mesh",
         [](const std::filesystem::path& path) {
             require_file(path);
-            return load_mesh(path);
+            return PyMesh{load_mesh(path), {}};
         },
         py::arg("path"),
         "Loads an OBJ, PLY, OFF or STL file (by extension) as ssao render does; ssao.Error names "
         "the file and line of a bad one.");
-    m.def("builtin_mesh", &builtin_mesh, py::arg("name"),
-          "A built-in procedural mesh by name: 'plane', 'box', 'sphere', ... "
-          "(docs/scene-format.md).");
+    m.def(
+        "builtin_mesh",
+        [](const std::string& name) {
+            return PyMesh{builtin_mesh(name), {}};
+        },
+        py::arg("name"),
+        "A built-in procedural mesh by name: 'plane', 'box', 'sphere', ... "
+        "(docs/scene-format.md).");
 }
 
 } // namespace ssao::python

@@ -52,6 +52,7 @@ AoOption number_row(const char* flag, const char* param, const char* section,
     row.param = param;
     row.section = section;
     row.value_name = value_name;
+    row.kind = std::is_floating_point_v<T> ? ValueKind::real : ValueKind::integer;
     row.help = help;
     row.range = range_text(b, value_name);
     row.default_text = default_text.empty() ? number_text(field(defaults)) : default_text;
@@ -80,6 +81,7 @@ AoOption choice_row(const char* flag, const char* param, const char* section,
     row.param = param;
     row.section = section;
     row.value_name = value_name;
+    row.kind = ValueKind::choice;
     row.help = help;
     for (const E v : values) {
         row.range += (row.range.empty() ? "" : "|") + std::string(to_string(v));
@@ -217,6 +219,26 @@ void add_ao_options(CLI::App& app, AoOptions& options) {
                 describe(row.help, row.range, row.default_text));
         opt->group(row.section);
     }
+}
+
+std::string keyword_of(const AoOption& row) {
+    std::string k = row.flag.substr(row.flag.find_first_not_of('-'));
+    for (char& c : k)
+        if (c == '-') c = '_';
+    return k;
+}
+
+const AoOption* find_ao_option(const std::string& keyword) {
+    for (const AoOption& row : ao_option_table())
+        if (keyword_of(row) == keyword) return &row;
+    return nullptr;
+}
+
+void set_ao_option(AoOptions& options, const AoOption& row, const std::string& text) {
+    const std::string why = row.check(text);
+    if (!why.empty()) throw Error(keyword_of(row) + ": " + why);
+    row.set(options.params, text);
+    options.given.insert(row.param);
 }
 
 } // namespace ssao::options

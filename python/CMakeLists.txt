@@ -48,6 +48,12 @@ set_target_properties(ssao_python PROPERTIES OUTPUT_NAME _ssao
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ssao)
 target_link_libraries(ssao_python PRIVATE ssao_io ssao_options ssao::ssao ssao::scenes
                                           ssao_build_flags)
+if(SSAO_SANITIZE)
+  # The sanitizer build (scripts/sanitize.sh): at its -O2 -g, ASan + UBSan on pybind11's templates
+  # take two minutes per file here, at -O1 -g1 under one. The glue stays instrumented and its
+  # reports keep file:line; the library it calls keeps the build's flags.
+  target_compile_options(ssao_python PRIVATE -O1 -g1)
+endif()
 
 # The pure-Python parts, copied next to the extension (configure_file re-copies on change).
 set(_ssao_py_files __init__.py testing.py)

@@ -95,7 +95,7 @@ def tool_error(ssao_cli, *args):
     ({"radius": 0.0}, "radius: 0 is out of range 0 < R <= 1e+30"),
     ({"radius": float("nan")}, "radius: 'nan' is not a finite number"),
     ({"bias": 1}, "bias: 1 is out of range 0 <= B < 1"),
-    ({"blur": "gauss"}, "blur: unknown blur 'gauss' (expected none, box or depth)"),
+    ({"blur": "gauss"}, "blur: unknown blur 'gauss' (expected none, box, depth or plane)"),
     ({"method": "hbao"}, "method: unknown"),
     ({"seed": -1}, "seed: -1 is out of range 0..18446744073709551615"),
     ({"seed": 2**64}, "seed: 18446744073709551616 is out of range"),

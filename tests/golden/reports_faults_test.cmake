@@ -27,23 +27,27 @@ if(NOT RUN_OUTPUT STREQUAL "0\n")
 endif()
 
 # 2. An expectation that differs in one hash (the output "changed"): a failure, with the actual
-# image written and the preview comparison reported.
+# image written and the preview comparison reported; the same for the primitive ids, which have
+# no preview (the report must still finish: exit 1, not an error).
 file(COPY ${CMAKE_CURRENT_LIST_DIR}/expected.txt ${CMAKE_CURRENT_LIST_DIR}/png
      DESTINATION ${WORK}/golden)
 file(READ ${WORK}/golden/expected.txt text)
 string(REGEX REPLACE "(case teapot[^\n]*\n([^\n]+\n)*  ao_box   )[0-9a-f]+" "\\10123456789abcdef"
        changed "${text}")
-if(changed STREQUAL text)
-  message(FATAL_ERROR "could not alter the teapot ao_box hash")
+string(REGEX REPLACE "(case teapot[^\n]*\n([^\n]+\n)*  prim_id  )[0-9a-f]+" "\\1fedcba9876543210"
+       changed "${changed}")
+if(NOT changed MATCHES "0123456789abcdef" OR NOT changed MATCHES "fedcba9876543210")
+  message(FATAL_ERROR "could not alter the teapot ao_box and prim_id hashes")
 endif()
 file(WRITE ${WORK}/golden/expected.txt "${changed}")
 run(EXPECT 1 COMMAND ${GOLDEN} --cases teapot --golden-dir ${WORK}/golden
                      --output-dir ${WORK}/changed)
 expect_text("MISMATCH teapot ao_box" "expected 0123456789abcdef" "no exact expected buffer"
-            "preview")
+            "preview" "MISMATCH teapot prim_id" "expected fedcba9876543210" "FAIL teapot")
 file(GLOB actual ${WORK}/changed/teapot.*.ao_box.actual.exr)
-if(NOT actual)
-  message(FATAL_ERROR "no actual image in ${WORK}/changed")
+file(GLOB actual_ids ${WORK}/changed/teapot.*.prim_id.actual.exr)
+if(NOT actual OR NOT actual_ids)
+  message(FATAL_ERROR "no actual images in ${WORK}/changed")
 endif()
 
 # 3. A pinned parameter that no longer matches the file: stale expectations fail.

@@ -448,9 +448,13 @@ void report_mismatch(const Options& o, const Case& c, const Cell& cell, const Re
     if (b.ids) ids = ids_as_floats(*b.ids), channels[0] = &ids, count = 1;
     const fs::path actual_exr = o.output_dir / (stem + ".actual.exr");
     io::write_exr(actual_exr, channels, count);
-    const fs::path actual_png = o.output_dir / (stem + ".actual.png");
-    write_preview(actual_png, make_preview(b, actual.camera));
-    std::printf("    wrote %s and %s\n", actual_exr.c_str(), actual_png.c_str());
+    if (b.ids) { // primitive ids have no preview (make_preview draws float channels)
+        std::printf("    wrote %s\n", actual_exr.c_str());
+    } else {
+        const fs::path actual_png = o.output_dir / (stem + ".actual.png");
+        write_preview(actual_png, make_preview(b, actual.camera));
+        std::printf("    wrote %s and %s\n", actual_exr.c_str(), actual_png.c_str());
+    }
 
     // 1. An exact expected buffer: the reference cell's render, when it has the golden hash (a
     // thread count or SIMD path that disagrees), or a dump of a known-good build.
@@ -540,8 +544,9 @@ void report_mismatch(const Options& o, const Case& c, const Cell& cell, const Re
             }
         }
     }
-    std::printf("    for an exact difference image: build a known-good commit, run its "
-                "'ssao_golden --dump DIR', then rerun this with '--expected-dir DIR'\n");
+    if (!b.ids) // --dump writes the float buffers only
+        std::printf("    for an exact difference image: build a known-good commit, run its "
+                    "'ssao_golden --dump DIR', then rerun this with '--expected-dir DIR'\n");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -65,8 +65,9 @@ qemu=$(command -v qemu-aarch64-static || command -v qemu-aarch64)
 # the GLSL twin are not built for aarch64).
 arm64_packages=(libopenimageio-dev libopenmesh-dev libtbb-dev libglm-dev libcli11-dev
                 nlohmann-json3-dev catch2)
-$SUDO mkdir -p "$cache/lists/partial" "$cache/archives/partial"
-[ -e "$cache/status" ] || $SUDO touch "$cache/status"
+# The private apt state needs no root: it writes only into $cache.
+mkdir -p "$cache/lists/partial" "$cache/archives/partial"
+[ -e "$cache/status" ] || touch "$cache/status"
 apt_arm64=(-o APT::Architecture=arm64 -o APT::Architectures::=arm64
            -o Dir::State::status="$cache/status" -o Dir::State::Lists="$cache/lists"
            -o Dir::Cache="$cache" -o Dir::Cache::archives="$cache/archives"
@@ -75,8 +76,8 @@ apt_arm64=(-o APT::Architecture=arm64 -o APT::Architectures::=arm64
 # names files the mirror no longer has). apt dates the files as the mirror does, hence the stamp.
 if [ -z "$(find "$cache/lists.stamp" -mmin -1440 2>/dev/null)" ]; then
   step "apt update (arm64 lists in $cache)"
-  $SUDO apt-get "${apt_arm64[@]}" update -qq
-  $SUDO touch "$cache/lists.stamp"
+  apt-get "${apt_arm64[@]}" update -qq
+  touch "$cache/lists.stamp"
 fi
 plan=$(apt-get "${apt_arm64[@]}" -s install --no-install-recommends "${arm64_packages[@]}")
 # One line per package of the closure, "name version architecture", from apt's lines
@@ -89,7 +90,7 @@ if [ -z "$closure" ] || [ "$(wc -l <<<"$closure")" -ne "$(grep -c '^Inst ' <<<"$
 fi
 if [ "$(cat "$sysroot/.packages" 2>/dev/null)" != "$closure" ]; then
   step "downloading $(wc -l <<<"$closure") arm64 packages into $cache/archives"
-  $SUDO apt-get "${apt_arm64[@]}" install -y -qq --download-only --no-install-recommends \
+  apt-get "${apt_arm64[@]}" install -y -qq --download-only --no-install-recommends \
     "${arm64_packages[@]}" >/dev/null
   step "unpacking them into $sysroot"
   rm -rf "$sysroot"

@@ -56,6 +56,16 @@ if(SSAO_SANITIZE)
 endif()
 install(TARGETS ssao_build_flags EXPORT ssaoTargets)
 
+# Catch2's runner (the whole framework in one translation unit) compiled once for every test
+# binary, without optimisation: it is the slowest file of the build, most of all under the
+# sanitizers, and none of the tests' run time.
+if(SSAO_BUILD_TESTS)
+  find_package(Catch2 REQUIRED)
+  add_library(ssao_catch_main OBJECT tests/main.cpp)
+  target_link_libraries(ssao_catch_main PUBLIC Catch2::Catch2 PRIVATE ssao_build_flags)
+  target_compile_options(ssao_catch_main PRIVATE -O0)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(scenes)
 add_subdirectory(raster)

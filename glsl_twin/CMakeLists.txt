@@ -50,8 +50,8 @@ if(SSAO_BUILD_TESTS)
   find_package(Catch2 REQUIRED)
   include(Catch)
   enable_testing()
-  add_executable(glsl_twin_tests tests/main.cpp tests/test_glsl_twin.cpp tests/test_glsl_equivalence.cpp)
-  target_link_libraries(glsl_twin_tests PRIVATE ssao_glsl_twin ssao::scenes Catch2::Catch2
+  add_executable(glsl_twin_tests tests/test_glsl_twin.cpp tests/test_glsl_equivalence.cpp)
+  target_link_libraries(glsl_twin_tests PRIVATE ssao_glsl_twin ssao::scenes ssao_catch_main
                                                 ssao_build_flags)
   get_filename_component(SSAO_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
   target_compile_definitions(glsl_twin_tests PRIVATE SSAO_SHARED_DIR="${SSAO_SHARED_DIR}")

@@ -11,8 +11,11 @@ cd "$(dirname "$0")/.."
 build=${SSAO_ASAN_BUILD_DIR:-build-asan}
 jobs=${SSAO_JOBS:-$(nproc)}
 
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSSAO_SANITIZE=ON \
-  -DSSAO_BUILD_TESTS=ON -DSSAO_BUILD_BENCH=OFF >/dev/null
+# -O1 -g1: the optimisation level the sanitizers' documentation recommends, and line tables only
+# (a report still names file and line); together they halve the compile time of -O2 -g, which was
+# most of this stage.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DSSAO_SANITIZE=ON -DSSAO_BUILD_TESTS=ON -DSSAO_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j"$jobs" --target ssao_tests ssao_cli
 python_built=false
 if grep -q '^SSAO_PYTHON_EXECUTABLE:' "$build/CMakeCache.txt"; then

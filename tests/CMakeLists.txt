@@ -13,9 +13,9 @@ if(SSAO_ARCH STREQUAL "x86_64")
 else()
   set(SSAO_LANE_SOURCES det_math_lanes_neon.cpp)
 endif()
-add_executable(ssao_tests main.cpp test_support.cpp ${SSAO_TEST_SOURCES} ${SSAO_LANE_SOURCES})
+add_executable(ssao_tests test_support.cpp ${SSAO_TEST_SOURCES} ${SSAO_LANE_SOURCES})
 target_include_directories(ssao_tests PRIVATE ${PROJECT_SOURCE_DIR}/ssao/src)
-target_link_libraries(ssao_tests PRIVATE ssao::ssao ssao::raster ssao::scenes ssao_io Catch2::Catch2
+target_link_libraries(ssao_tests PRIVATE ssao::ssao ssao::raster ssao::scenes ssao_io ssao_catch_main
                                          ssao_build_flags)
 get_filename_component(SSAO_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(ssao_tests PRIVATE
@@ -38,9 +38,9 @@ endif()
 # test_core.cpp alone (the deterministic math, its SIMD lanes, the path spellings), built only on
 # request: the aarch64 stage (scripts/test-arm64.sh) runs it under emulation without building and
 # running the whole suite there.
-add_executable(ssao_core_tests EXCLUDE_FROM_ALL main.cpp test_core.cpp ${SSAO_LANE_SOURCES})
+add_executable(ssao_core_tests EXCLUDE_FROM_ALL test_core.cpp ${SSAO_LANE_SOURCES})
 target_include_directories(ssao_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/ssao/src)
-target_link_libraries(ssao_core_tests PRIVATE ssao::core Catch2::Catch2 ssao_build_flags)
+target_link_libraries(ssao_core_tests PRIVATE ssao::core ssao_catch_main ssao_build_flags)
 
 # The project's own golden tests (tests/golden/README.md): ssao_golden and the golden.* and tool.*
 # ctests.

@@ -226,7 +226,6 @@ struct GlRenderer::State {
                            2.0f / h);
         set_uniform(program, "u_radius", op.radius);
         set_uniform(program, "u_inv_radius", 1.0f / op.radius);
-        set_uniform(program, "u_radius2", op.radius * op.radius);
         set_uniform(program, "u_bias_eye", op.bias * op.radius);
         set_uniform(program, "u_thickness_eye", hp.thickness * op.radius);
         set_uniform(program, "u_falloff_power", op.falloff_power);

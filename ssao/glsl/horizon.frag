@@ -25,7 +25,7 @@ uniform float u_inv_p32, u_p22_over_p32; // 1 / P[3][2], P[2][2] / P[3][2]
 uniform vec2 u_half_size_p;              // W P00 / 2, H P11 / 2: half_width_p00, half_height_p11
 uniform vec2 u_two_over_size;            // 2 / W, 2 / H
 uniform float u_radius, u_inv_radius;    // R, 1 / R
-uniform float u_radius2, u_bias_eye;     // R * R, bias * R
+uniform float u_bias_eye;                // bias * R
 uniform float u_thickness_eye;           // thickness * R, 0 = solid
 uniform int u_falloff_power;             // 0..8
 uniform int u_slices, u_steps;           // 1..64 each
@@ -255,39 +255,44 @@ void main() {
                 precise float rd =
                     (texel.x + texel.y * (qx - (tx + 0.5))) + texel.z * (qy - (ty + 0.5));
                 if (!(rd > 0.0)) continue;
-                precise float sample_dist = 1.0 / rd;
+                // e = r(q) - F rd = rd (sample - F): one square root and one division.
                 precise float ndc_x = qx * u_two_over_size.x - 1.0;
                 precise float ndc_y = qy * u_two_over_size.y - 1.0;
-                precise vec3 smp = vec3(ndc_x * u_inv_p00 * sample_dist,
-                                        ndc_y * u_inv_p11 * sample_dist, -sample_dist);
-                precise vec3 d = vec3(smp.x - p.x, smp.y - p.y, smp.z - p.z);
-                precise float t2 = dot3(d, d);
-                precise float t = sqrt(t2);
+                precise vec3 ray = vec3(ndc_x * u_inv_p00, ndc_y * u_inv_p11, -1.0);
+                precise vec3 e = vec3(ray.x - p.x * rd, ray.y - p.y * rd, ray.z - p.z * rd);
+                precise float e2 = dot3(e, e);
+                precise float e_len = sqrt(e2);
+                precise float inv_e_rd = 1.0 / (e_len * rd);
+                precise float t = e_len > 0.0 ? e2 * inv_e_rd : 0.0;
                 precise float t_before = t_prev < t ? t_prev : t;
                 t_prev = t;
                 // Within R, and above F's tangent plane by the bias (no self-occlusion).
-                if (!(t2 < u_radius2) || !(dot3(d, n) > u_bias_eye)) continue;
-                precise float cos_h = dot3(d, v) / t;
+                if (!(t < u_radius) || !(dot3(e, n) > u_bias_eye * rd)) continue;
+                precise float inv_e = rd * inv_e_rd;
+                precise float cos_h = dot3(e, v) * inv_e;
                 cos_h = cos_h > 1.0 ? 1.0 : cos_h < -1.0 ? -1.0 : cos_h;
                 if (!(cos_h > cos_cur)) continue; // not above the horizon so far
-                precise float sin_abs = sqrt(1.0 - cos_h * cos_h);
+                precise float sin_h = dot3(e, u) * inv_e;
                 precise float h_abs = det_acos(cos_h);
                 precise float h = positive ? h_abs : -h_abs;
-                precise float a =
-                    arc_measure(h, cos_h, positive ? sin_abs : -sin_abs, cos_g, sin_g);
+                precise float a = arc_measure(h, cos_h, sin_h, cos_g, sin_g);
                 // Thickness: only the directions between the slab's back and front are hidden
                 // where its back lies above the horizon so far.
                 precise float a_low = a_cur;
                 if (u_thickness_eye > 0.0) {
+                    precise float sample_dist = 1.0 / rd;
+                    precise vec3 smp = vec3(ray.x * sample_dist, ray.y * sample_dist,
+                                            ray.z * sample_dist);
                     precise float back = 1.0 + u_thickness_eye / sqrt(dot3(smp, smp));
                     precise vec3 db =
                         vec3(smp.x * back - p.x, smp.y * back - p.y, smp.z * back - p.z);
-                    precise float cos_b = dot3(db, v) / sqrt(dot3(db, db));
+                    precise float inv_db = 1.0 / sqrt(dot3(db, db));
+                    precise float cos_b = dot3(db, v) * inv_db;
                     cos_b = cos_b > 1.0 ? 1.0 : cos_b < -1.0 ? -1.0 : cos_b;
-                    precise float sin_b = sqrt(1.0 - cos_b * cos_b);
+                    precise float sin_b = dot3(db, u) * inv_db;
                     precise float hb_abs = det_acos(cos_b);
-                    precise float a_back = arc_measure(positive ? hb_abs : -hb_abs, cos_b,
-                                                       positive ? sin_b : -sin_b, cos_g, sin_g);
+                    precise float a_back =
+                        arc_measure(positive ? hb_abs : -hb_abs, cos_b, sin_b, cos_g, sin_g);
                     if (cos_b > cos_cur) a_low = cos_b < cos_h ? a_back : a;
                 }
                 // w at the hidden arc's mean distance between the two steps.

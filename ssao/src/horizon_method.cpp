@@ -53,7 +53,6 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     j.two_over_height = 2.0f / float(H);
     j.radius = op.radius;
     j.inv_radius = 1.0f / op.radius;
-    j.radius2 = op.radius * op.radius;
     j.bias_eye = op.bias * op.radius;
     j.thickness_eye = hp.thickness * op.radius;
     j.falloff_power = op.falloff_power;

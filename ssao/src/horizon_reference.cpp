@@ -135,41 +135,52 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
                 const float rd =
                     (texel[0] + texel[1] * (qx - (tx + 0.5f))) + texel[2] * (qy - (ty + 0.5f));
                 if (!(rd > 0.0f)) continue;
-                const float sample_dist = 1.0f / rd;
+                // The sample is q's view ray r(q) = (ndc_x / P00, ndc_y / P11, -1) over rd, so
+                // e = r(q) - F rd = rd (sample - F) points at it without a division by rd, and one
+                // division gives both 1 / |sample - F| = rd / (|e| rd) and t = |sample - F| =
+                // |e|^2 / (|e| rd): the step's divider work is one square root and one division.
                 const float ndc_x = qx * j.two_over_width - 1.0f;
                 const float ndc_y = qy * j.two_over_height - 1.0f;
-                const Vec3 sample = {ndc_x * j.inv_p00 * sample_dist,
-                                     ndc_y * j.inv_p11 * sample_dist, -sample_dist};
-                const Vec3 d = {sample.x - p.x, sample.y - p.y, sample.z - p.z};
-                const float t2 = dot3(d, d);
-                const float t = __builtin_sqrtf(t2);
+                const Vec3 ray = {ndc_x * j.inv_p00, ndc_y * j.inv_p11, -1.0f};
+                const Vec3 e = {ray.x - p.x * rd, ray.y - p.y * rd, ray.z - p.z * rd};
+                const float e2 = dot3(e, e);
+                const float e_len = __builtin_sqrtf(e2);
+                const float inv_e_rd = 1.0f / (e_len * rd);
+                const float t = e_len > 0.0f ? e2 * inv_e_rd : 0.0f;
                 const float t_before = t_prev < t ? t_prev : t;
                 t_prev = t;
-                // Within R, and above F's tangent plane by the bias (no self-occlusion).
-                if (!(t2 < j.radius2) || !(dot3(d, n) > j.bias_eye)) continue;
-                float cos_h = dot3(d, v) / t;
+                // Within R, and above F's tangent plane by the bias (no self-occlusion; the
+                // plane test scaled by rd > 0).
+                if (!(t < j.radius) || !(dot3(e, n) > j.bias_eye * rd)) continue;
+                // The horizon's angle h from v, by its cosine and signed sine: the sample lies in
+                // the slice's plane, spanned by v and u.
+                const float inv_e = rd * inv_e_rd;
+                float cos_h = dot3(e, v) * inv_e;
                 cos_h = cos_h > 1.0f ? 1.0f : cos_h < -1.0f ? -1.0f : cos_h;
                 if (!(cos_h > cos_cur)) continue; // not above the horizon so far
-                const float sin_abs = __builtin_sqrtf(1.0f - cos_h * cos_h);
+                const float sin_h = dot3(e, u) * inv_e;
                 const float h_abs = acos_deterministic(cos_h);
                 const float h = positive ? h_abs : -h_abs;
-                const float a = arc_measure(h, cos_h, positive ? sin_abs : -sin_abs, cos_g, sin_g);
+                const float a = arc_measure(h, cos_h, sin_h, cos_g, sin_g);
                 // Thickness: the surface is a slab thickness_eye deep along its view ray. Where its
                 // back lies above the horizon so far, the directions between the two pass behind
                 // it, and only those between the back and the front are hidden (the horizon still
                 // rises to the front: what passes behind is not looked at again).
                 float a_low = a_cur;
                 if (j.thickness_eye > 0.0f) {
+                    const float sample_dist = 1.0f / rd;
+                    const Vec3 sample = scale3(ray, sample_dist);
                     const float back =
                         1.0f + j.thickness_eye / __builtin_sqrtf(dot3(sample, sample));
                     const Vec3 db = {sample.x * back - p.x, sample.y * back - p.y,
                                      sample.z * back - p.z};
-                    float cos_b = dot3(db, v) / __builtin_sqrtf(dot3(db, db));
+                    const float inv_db = 1.0f / __builtin_sqrtf(dot3(db, db));
+                    float cos_b = dot3(db, v) * inv_db;
                     cos_b = cos_b > 1.0f ? 1.0f : cos_b < -1.0f ? -1.0f : cos_b;
-                    const float sin_b = __builtin_sqrtf(1.0f - cos_b * cos_b);
+                    const float sin_b = dot3(db, u) * inv_db;
                     const float hb_abs = acos_deterministic(cos_b);
-                    const float a_back = arc_measure(positive ? hb_abs : -hb_abs, cos_b,
-                                                     positive ? sin_b : -sin_b, cos_g, sin_g);
+                    const float a_back =
+                        arc_measure(positive ? hb_abs : -hb_abs, cos_b, sin_b, cos_g, sin_g);
                     if (cos_b > cos_cur) a_low = cos_b < cos_h ? a_back : a;
                 }
                 // The hidden arc's hits are spread between the two steps: w at their mean

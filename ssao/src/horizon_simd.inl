@@ -69,6 +69,7 @@ struct PixelFrame {
 };
 struct Slice {
     F cos_phi, sin_phi, cos_g, sin_g;
+    Vec3 u;
     M valid;
 };
 // One side of a slice: its horizon (by its cosine and arc measure), the previous step's distance,
@@ -92,11 +93,24 @@ inline Side start_side(bool positive, F gamma, F cos_g, F sin_g) {
     return side;
 }
 
-// One step of one side, `signed_offset` pixels from the pixel centre along the slice. No branch:
-// which lanes are masked off is data-dependent, so a branch would mispredict, and straight-line
-// steps let one step's loads overlap the previous step's arithmetic.
-inline void march_step(const HorizonJob& j, const PixelFrame& px, const Slice& sl, F signed_offset,
-                       Side& side) {
+// The steps of a side are marched a chunk at a time in three passes, so that each pass's
+// iterations are short and independent: one step's whole chain (fetch, square root, division,
+// acos, arc) is longer than the out-of-order window, and marched as one loop body the steps
+// would run one after another at its latency. Only the last pass, the horizon's running maximum,
+// carries a dependency from step to step, and it is a few selects long.
+constexpr int kChunk = 8;
+struct StepBatch {
+    F t[kChunk], cos_h[kChunk], sin_h[kChunk], a[kChunk];
+    F cos_b[kChunk], a_back[kChunk]; // the slab's back (thickness > 0 only)
+    M fetched[kChunk];               // a surface point was found: its t is the side's last
+    M occluder[kChunk];              // within R and above F's tangent plane by the bias
+    M rises[kChunk];                 // an occluder above the horizon so far: the horizon rises
+};
+
+// Pass 1 of a step `signed_offset` pixels from the pixel centre along the slice: the surface point
+// and its horizon cosine and sine. No branch: which lanes are masked off is data-dependent.
+inline void fetch_step(const HorizonJob& j, const PixelFrame& px, const Slice& sl, F signed_offset,
+                       StepBatch& b, int k) {
     const F one = L::set1(1.0f), zero = L::zero(), half = L::set1(0.5f);
     const F qx = L::add(px.cx, L::mul(signed_offset, sl.cos_phi));
     const F qy = L::add(px.cy, L::mul(signed_offset, sl.sin_phi));
@@ -113,48 +127,77 @@ inline void march_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
     const F rd = L::add(L::add(rd_texel, L::mul(slope_x, L::sub(qx, L::add(tx, half)))),
                         L::mul(slope_y, L::sub(qy, L::add(ty, half))));
     m = L::mand(m, L::gt(rd, zero));
-    const F sample_dist = L::div(one, rd);
+    // e = r(q) - F rd = rd (sample - F): one square root and one division per step.
     const F ndc_x = L::sub(L::mul(qx, L::set1(j.two_over_width)), one);
     const F ndc_y = L::sub(L::mul(qy, L::set1(j.two_over_height)), one);
-    const Vec3 sample = {L::mul(L::mul(ndc_x, L::set1(j.inv_p00)), sample_dist),
-                         L::mul(L::mul(ndc_y, L::set1(j.inv_p11)), sample_dist),
-                         L::neg(sample_dist)};
-    const Vec3 d = {L::sub(sample.x, px.p.x), L::sub(sample.y, px.p.y), L::sub(sample.z, px.p.z)};
-    const F t2 = dot3(d, d);
-    const F t = L::sqrt(t2);
-    const F t_before = L::select(L::lt(side.t_prev, t), side.t_prev, t);
-    side.t_prev = L::select(m, t, side.t_prev);
-    m = L::mand(m,
-                L::mand(L::lt(t2, L::set1(j.radius2)), L::gt(dot3(d, px.n), L::set1(j.bias_eye))));
-    F cos_h = L::div(dot3(d, px.v), t);
-    cos_h = L::select(L::gt(cos_h, one), one,
-                      L::select(L::lt(cos_h, L::set1(-1.0f)), L::set1(-1.0f), cos_h));
-    m = L::mand(m, L::gt(cos_h, side.cos_cur));
-    const F sin_abs = L::sqrt(L::sub(one, L::mul(cos_h, cos_h)));
-    const F h_abs = det::acos<L>(cos_h);
-    const F h = side.positive ? h_abs : L::neg(h_abs);
-    const F a =
-        arc_measure(h, cos_h, side.positive ? sin_abs : L::neg(sin_abs), sl.cos_g, sl.sin_g);
-    F a_low = side.a_cur;
+    const Vec3 ray = {L::mul(ndc_x, L::set1(j.inv_p00)), L::mul(ndc_y, L::set1(j.inv_p11)),
+                      L::set1(-1.0f)};
+    const Vec3 e = {L::sub(ray.x, L::mul(px.p.x, rd)), L::sub(ray.y, L::mul(px.p.y, rd)),
+                    L::sub(ray.z, L::mul(px.p.z, rd))};
+    const F e2 = dot3(e, e);
+    const F e_len = L::sqrt(e2);
+    const F inv_e_rd = L::div(one, L::mul(e_len, rd));
+    b.t[k] = L::select(L::gt(e_len, zero), L::mul(e2, inv_e_rd), zero);
+    b.fetched[k] = m;
+    b.occluder[k] = L::mand(m, L::mand(L::lt(b.t[k], L::set1(j.radius)),
+                                       L::gt(dot3(e, px.n), L::mul(L::set1(j.bias_eye), rd))));
+    const F inv_e = L::mul(rd, inv_e_rd);
+    const F cos_h = L::mul(dot3(e, px.v), inv_e);
+    b.cos_h[k] = L::select(L::gt(cos_h, one), one,
+                           L::select(L::lt(cos_h, L::set1(-1.0f)), L::set1(-1.0f), cos_h));
+    b.sin_h[k] = L::mul(dot3(e, sl.u), inv_e);
     if (j.thickness_eye > 0.0f) {
+        const F sample_dist = L::div(one, rd);
+        const Vec3 sample = scale3(ray, sample_dist);
         const F back = L::add(one, L::div(L::set1(j.thickness_eye), L::sqrt(dot3(sample, sample))));
         const Vec3 db = {L::sub(L::mul(sample.x, back), px.p.x),
                          L::sub(L::mul(sample.y, back), px.p.y),
                          L::sub(L::mul(sample.z, back), px.p.z)};
-        F cos_b = L::div(dot3(db, px.v), L::sqrt(dot3(db, db)));
-        cos_b = L::select(L::gt(cos_b, one), one,
-                          L::select(L::lt(cos_b, L::set1(-1.0f)), L::set1(-1.0f), cos_b));
-        const F sin_b = L::sqrt(L::sub(one, L::mul(cos_b, cos_b)));
-        const F hb_abs = det::acos<L>(cos_b);
-        const F a_back = arc_measure(side.positive ? hb_abs : L::neg(hb_abs), cos_b,
-                                     side.positive ? sin_b : L::neg(sin_b), sl.cos_g, sl.sin_g);
-        a_low =
-            L::select(L::gt(cos_b, side.cos_cur), L::select(L::lt(cos_b, cos_h), a_back, a), a_low);
+        const F inv_db = L::div(one, L::sqrt(dot3(db, db)));
+        const F cos_b = L::mul(dot3(db, px.v), inv_db);
+        b.cos_b[k] = L::select(L::gt(cos_b, one), one,
+                               L::select(L::lt(cos_b, L::set1(-1.0f)), L::set1(-1.0f), cos_b));
+        b.a_back[k] = L::mul(dot3(db, sl.u), inv_db); // sin_b until pass 2
     }
+}
+
+// Pass 2, in step order: where the horizon rises (its cosine's running maximum over occluders).
+inline void rise_step(StepBatch& b, int k, F& cos_cur) {
+    b.rises[k] = L::mand(b.occluder[k], L::gt(b.cos_h[k], cos_cur));
+    cos_cur = L::select(b.rises[k], b.cos_h[k], cos_cur);
+}
+
+// Pass 3: the arc measures a(h) of the horizon (and of the slab's back), only for the steps where
+// it rises in some lane: no other lane's a is ever read.
+inline void arc_step(const HorizonJob& j, const Slice& sl, bool positive, StepBatch& b, int k) {
+    if (!L::any(b.rises[k])) return;
+    const F h_abs = det::acos<L>(b.cos_h[k]);
+    b.a[k] = arc_measure(positive ? h_abs : L::neg(h_abs), b.cos_h[k], b.sin_h[k], sl.cos_g,
+                         sl.sin_g);
+    if (j.thickness_eye > 0.0f) {
+        const F hb_abs = det::acos<L>(b.cos_b[k]);
+        b.a_back[k] = arc_measure(positive ? hb_abs : L::neg(hb_abs), b.cos_b[k], b.a_back[k],
+                                  sl.cos_g, sl.sin_g);
+    }
+}
+
+// Pass 4, in step order: the arc each rise hides, weighted by w at the hidden arc's distance.
+inline void occlusion_step(const HorizonJob& j, const StepBatch& b, int k, Side& side) {
+    const F zero = L::zero(), half = L::set1(0.5f);
+    const F t = b.t[k];
+    const F t_before = L::select(L::lt(side.t_prev, t), side.t_prev, t);
+    side.t_prev = L::select(b.fetched[k], t, side.t_prev);
+    const M m = b.rises[k];
+    if (!L::any(m)) return;
+    const F a = b.a[k];
+    F a_low = side.a_cur;
+    if (j.thickness_eye > 0.0f)
+        a_low = L::select(L::gt(b.cos_b[k], side.cos_cur),
+                          L::select(L::lt(b.cos_b[k], b.cos_h[k]), b.a_back[k], a), a_low);
     const F t_hit = L::mul(half, L::add(t_before, t));
     const F contribution = L::mul(occlusion_falloff(j, t_hit), L::sub(a_low, a));
     side.occluded = L::add(side.occluded, L::select(m, contribution, zero));
-    side.cos_cur = L::select(m, cos_h, side.cos_cur);
+    side.cos_cur = L::select(m, b.cos_h[k], side.cos_cur);
     side.a_cur = L::select(m, a, side.a_cur);
 }
 
@@ -214,17 +257,34 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
         const F cos_g = L::div(n_v, projected), sin_g = L::div(n_u, projected);
         const F gamma = det::atan2<L>(n_u, n_v);
 
-        // The two sides are independent until their sum: marched together, step by step, so
-        // that one side's gathers overlap the other's arithmetic.
+        // The two sides are independent until their sum: marched together, chunk by chunk.
         Side sides[2] = {start_side(true, gamma, cos_g, sin_g),
                          start_side(false, gamma, cos_g, sin_g)};
-        const Slice slice{cos_phi, sin_phi, cos_g, sin_g, slice_valid};
-        for (int k = 0; k < j.steps; ++k) {
-            const F fraction = L::mul(L::add(L::set1(float(k)), xi_step), L::set1(j.inv_steps));
-            const F offset =
-                L::mul(j.quadratic_spacing ? L::mul(fraction, fraction) : fraction, radius_px);
-            march_step(j, px, slice, offset, sides[0]);
-            march_step(j, px, slice, L::neg(offset), sides[1]);
+        const Slice slice{cos_phi, sin_phi, cos_g, sin_g, u, slice_valid};
+        for (int k0 = 0; k0 < j.steps; k0 += kChunk) {
+            const int count = j.steps - k0 < kChunk ? j.steps - k0 : kChunk;
+            StepBatch batch[2];
+            for (int k = 0; k < count; ++k) {
+                const F fraction =
+                    L::mul(L::add(L::set1(float(k0 + k)), xi_step), L::set1(j.inv_steps));
+                const F offset =
+                    L::mul(j.quadratic_spacing ? L::mul(fraction, fraction) : fraction, radius_px);
+                fetch_step(j, px, slice, offset, batch[0], k);
+                fetch_step(j, px, slice, L::neg(offset), batch[1], k);
+            }
+            F cos_scan[2] = {sides[0].cos_cur, sides[1].cos_cur};
+            for (int k = 0; k < count; ++k) {
+                rise_step(batch[0], k, cos_scan[0]);
+                rise_step(batch[1], k, cos_scan[1]);
+            }
+            for (int k = 0; k < count; ++k) {
+                arc_step(j, slice, true, batch[0], k);
+                arc_step(j, slice, false, batch[1], k);
+            }
+            for (int k = 0; k < count; ++k) {
+                occlusion_step(j, batch[0], k, sides[0]);
+                occlusion_step(j, batch[1], k, sides[1]);
+            }
         }
         const F slice_occluded = L::add(sides[0].occluded, sides[1].occluded);
         const F slice_total = L::add(sides[0].a_lim, sides[1].a_lim);

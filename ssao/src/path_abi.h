@@ -67,7 +67,7 @@ struct HorizonJob {
     float inv_p00, inv_p11;
     float half_width_p00, half_height_p11; // W P00 / 2, H P11 / 2: pixels per unit at distance 1
     float two_over_width, two_over_height;
-    float radius, inv_radius, radius2, bias_eye;
+    float radius, inv_radius, bias_eye;
     float thickness_eye; // HorizonSampling::thickness * R, 0 = solid
     int falloff_power;
 };

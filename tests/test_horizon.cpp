@@ -79,14 +79,17 @@ TEST_CASE("horizon: every SIMD path and thread count gives the scalar bits on ev
             const Rendered r = render(s.mesh, s.camera);
             struct Variant {
                 int slices, steps, power, falloff;
-                float bias, thickness;
+                float bias, thickness, lod;
             };
             for (const Variant v :
-                 {Variant{2, 8, 2, 1, 0.02f, 0.0f}, Variant{3, 5, 1, 0, 0.0f, 0.0f},
-                  Variant{1, 4, 2, 2, 0.1f, 0.0f}, Variant{2, 6, 2, 1, 0.02f, 0.25f}}) {
+                 {Variant{2, 8, 2, 1, 0.02f, 0.0f, 0.0f}, Variant{3, 5, 1, 0, 0.0f, 0.0f, 0.0f},
+                  Variant{1, 4, 2, 2, 0.1f, 0.0f, 0.0f}, Variant{2, 6, 2, 1, 0.02f, 0.25f, 0.0f},
+                  Variant{2, 9, 2, 1, 0.02f, 0.0f, 2.0f},
+                  Variant{1, 7, 1, 1, 0.02f, 0.25f, 5.5f}}) {
                 SsaoParams p = horizon_params(default_radius(s.mesh), v.slices, v.steps);
                 p.horizon.spacing_power = v.power;
                 p.horizon.thickness = v.thickness;
+                p.horizon.lod_pixels = v.lod;
                 p.occlusion.falloff_power = v.falloff;
                 p.occlusion.bias = v.bias;
                 const uint64_t ref = hash_plane(compute_ao(r.g, r.proj, p, SimdPath::scalar, 1));
@@ -95,7 +98,7 @@ TEST_CASE("horizon: every SIMD path and thread count gives the scalar bits on ev
                         if (k == SimdPath::scalar && threads == 1) continue;
                         INFO(view << " " << w << "x" << h << " " << to_string(k) << " threads "
                                   << threads << " slices " << v.slices << " steps " << v.steps
-                                  << " thickness " << v.thickness);
+                                  << " thickness " << v.thickness << " lod " << v.lod);
                         CHECK(hash_plane(compute_ao(r.g, r.proj, p, k, threads)) == ref);
                     }
             }

@@ -1,6 +1,7 @@
 // `ssao_report methods`: every AO method's error against the ray-traced reference beside its time,
 // and the project's screen-space limit (the horizon method converged: many slices and steps, no
 // blur), on each scene and size.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -30,18 +31,32 @@ std::vector<MethodConfig> method_configs() {
         int blur_size;
         float plane_tolerance;
         float thickness = 0.0f; // fraction of R, 0 = solid
+        float lod = 0.0f;       // coarse fetches from this many pixels, 0 = full resolution
     };
     const float t = BlurParams{}.plane_tolerance;
     const Variant variants[] = {
-        {1, 8, 2, BlurMode::plane, 3, t},        {1, 16, 2, BlurMode::plane, 3, t},
-        {2, 8, 2, BlurMode::plane, 3, t},        {2, 12, 2, BlurMode::plane, 3, t},
-        {2, 16, 2, BlurMode::none, 0, t},        {2, 16, 2, BlurMode::depth, 3, t},
-        {2, 16, 2, BlurMode::plane, 3, 0.002f},  {2, 16, 2, BlurMode::plane, 3, t},
-        {2, 16, 2, BlurMode::plane, 3, 0.005f},  {2, 16, 1, BlurMode::plane, 3, t},
-        {2, 16, 2, BlurMode::plane, 5, t},       {3, 12, 2, BlurMode::plane, 3, t},
-        {3, 16, 2, BlurMode::plane, 3, t},       {4, 16, 2, BlurMode::none, 0, t},
-        {4, 16, 2, BlurMode::plane, 3, t},       {2, 16, 2, BlurMode::plane, 3, t, 0.25f},
+        {1, 8, 2, BlurMode::plane, 3, t},
+        {1, 16, 2, BlurMode::plane, 3, t},
+        {2, 8, 2, BlurMode::plane, 3, t},
+        {2, 12, 2, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::none, 0, t},
+        {2, 16, 2, BlurMode::depth, 3, t},
+        {2, 16, 2, BlurMode::plane, 3, 0.002f},
+        {2, 16, 2, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::plane, 3, 0.005f},
+        {2, 16, 1, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::plane, 5, t},
+        {3, 12, 2, BlurMode::plane, 3, t},
+        {3, 16, 2, BlurMode::plane, 3, t},
+        {4, 16, 2, BlurMode::none, 0, t},
+        {4, 16, 2, BlurMode::plane, 3, t},
+        {2, 16, 2, BlurMode::plane, 3, t, 0.25f},
         {2, 16, 2, BlurMode::plane, 3, t, 0.5f},
+        {2, 16, 2, BlurMode::plane, 3, t, 0.0f, 4.0f},
+        {2, 16, 2, BlurMode::plane, 3, t, 0.0f, 8.0f},
+        {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 4.0f},
+        {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 8.0f},
+        {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 16.0f},
     };
     for (const Variant& v : variants) {
         SsaoParams p;
@@ -53,6 +68,7 @@ std::vector<MethodConfig> method_configs() {
         p.blur.size = v.blur_size;
         p.blur.plane_tolerance = v.plane_tolerance;
         p.horizon.thickness = v.thickness;
+        p.horizon.lod_pixels = v.lod;
         std::string name = fmt("horizon %dx%d spacing^%d, ", v.slices, v.steps, v.power);
         if (v.blur == BlurMode::none)
             name += "no blur";
@@ -61,6 +77,7 @@ std::vector<MethodConfig> method_configs() {
         else
             name += fmt("%s blur %d", to_string(v.blur), v.blur_size);
         if (v.thickness > 0.0f) name += fmt(", thickness %g R", double(v.thickness));
+        if (v.lod > 0.0f) name += fmt(", coarse from %g px", double(v.lod));
         c.push_back({name, p});
     }
     SsaoParams limit;
@@ -110,6 +127,11 @@ int run_methods(const Options& opt) {
                 return n ? sum / double(n) : 1.0;
             }();
             for (const MethodConfig& c : method_configs()) {
+                if (!opt.method_filter.empty() &&
+                    std::none_of(
+                        opt.method_filter.begin(), opt.method_filter.end(),
+                        [&](const std::string& f) { return c.name.find(f) != std::string::npos; }))
+                    continue;
                 SsaoParams p = c.params;
                 p.occlusion.radius = radius;
                 SsaoWorkspace ws;

@@ -383,6 +383,8 @@ const char* kUsage =
     "  --preset S,BLUR     the seed configuration shown in the strips (default 8,box)\n"
     "  --horizon-preset SxK,BLUR  the horizon configuration shown in the strips (default\n"
     "                      3x16,plane; footprint --horizon-blur-size)\n"
+    "  --only LIST         methods: only the configurations whose name contains one of these\n"
+    "                      (e.g. 'seed,3x16'; default: all)\n"
     "  --fractions LIST    radius study fractions (default 0.01,0.02,0.03,0.05,0.08)\n"
     "  --offsets LIST      epsilon study offsets in ulps of the coordinate magnitude\n"
     "  --ray-counts LIST   mc-error study ray counts (default 64,256,1024)\n"
@@ -460,7 +462,9 @@ Options parse(int argc, char** argv) {
             if (parts.size() != 2) throw Error("--horizon-preset needs SLICESxSTEPS,BLUR");
             std::tie(o.horizon_preset_slices, o.horizon_preset_steps) = slices_steps(parts[0], a);
             o.horizon_preset_blur = parse_blur_mode(parts[1]);
-        } else if (a == "--runs")
+        } else if (a == "--only")
+            o.method_filter = split(value(), ',');
+        else if (a == "--runs")
             o.runs = to_int(value(), a);
         else if (a == "--rays")
             o.rays = to_int(value(), a);

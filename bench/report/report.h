@@ -53,8 +53,9 @@ struct Options {
     double radius_fraction = 0.03; // R = fraction * bounding-box diagonal
     int preset_samples = 8;        // the seed method in the strips (SsaoParams defaults)
     BlurMode preset_blur = BlurMode::box;
-    int horizon_preset_slices = 3, horizon_preset_steps = 16;    // the horizon method in the strips
-    BlurMode horizon_preset_blur = BlurMode::plane;              // footprint horizon_blur_size
+    int horizon_preset_slices = 3, horizon_preset_steps = 16; // the horizon method in the strips
+    BlurMode horizon_preset_blur = BlurMode::plane;           // footprint horizon_blur_size
+    std::vector<std::string> method_filter; // methods: only the configurations naming one of these
     std::vector<double> fractions{0.01, 0.02, 0.03, 0.05, 0.08}; // radius study
     std::vector<double> offsets; // epsilon study (ulps); empty = built-in list
     std::vector<int> ray_counts; // mc-error study; empty = built-in list

@@ -15,11 +15,14 @@ namespace ssao::glsl {
 
 namespace {
 
-// validate(), and what the shaders do not cover: the plane-aware blur has no GLSL pass.
+// validate(), and what the shaders do not cover: the plane-aware blur has no GLSL pass, the
+// horizon shader no surface pyramid.
 void validate_for_twin(const SsaoParams& params) {
     validate(params);
     if (params.blur.mode == BlurMode::plane)
         throw Error("GLSL twin: blur 'plane' has no shader (use none, box or depth)");
+    if (params.method == AoMethod::horizon && params.horizon.lod_pixels > 0.0f)
+        throw Error("GLSL twin: horizon_lod_pixels has no shader (use 0, full resolution)");
 }
 
 double now_ms() {

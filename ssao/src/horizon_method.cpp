@@ -1,5 +1,7 @@
 // The horizon method's set-up: each pixel's surface as a screen-space plane of inverse eye distance
 // (the plane fetch of the steps, the centre's normal), then rows of raw AO in parallel.
+#include <algorithm>
+
 #include "methods.h"
 #include "ssao/core/parallel.h"
 #include "surface.h"
@@ -10,12 +12,66 @@ namespace {
 constexpr int kRowGrain = 4;
 } // namespace
 
+// Rows of level l of the surface pyramid: level 0 padded to a multiple of 2^kMaxLod rows, so that
+// level l starts at row 2 H' - 2 H' / 2^l (a float lane computes it without a table).
+int padded_rows(int H) {
+    const int block = 1 << HorizonJob::kMaxLod;
+    return (H + block - 1) / block * block;
+}
+
+// Level l (texels of 2^l x 2^l pixels) from level l - 1: each texel takes the plane of its nearest
+// child (largest rd, the first in row order on a tie; background children never), moved to the
+// texel's centre. A planar surface thus gives the same plane at every level; at a depth edge the
+// nearer surface extends over the coarse texel, which keeps thin occluders from vanishing.
+void build_level(FloatPlane& surface, int W, int H, int level, int threads) {
+    const int Hp = padded_rows(H);
+    const int child_base = 2 * Hp - ((2 * Hp) >> (level - 1));
+    const int base = 2 * Hp - ((2 * Hp) >> level);
+    const int child_w = (W + (1 << (level - 1)) - 1) >> (level - 1);
+    const int child_h = (H + (1 << (level - 1)) - 1) >> (level - 1);
+    const int w = (W + (1 << level) - 1) >> level, h = Hp >> level;
+    // Parent centre minus child centre: 2^(l-1) (1/2 - i) for child column (row) i of the pair.
+    const float half_child = float(1 << (level - 1)) * 0.5f;
+    parallel_chunks(threads, h, kRowGrain, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            float* out = surface.row(base + y);
+            for (int x = 0; x < W; ++x) {
+                float* t = out + 4 * size_t(x);
+                t[0] = t[1] = t[2] = t[3] = 0.0f;
+                if (x >= w) continue;
+                const float* best = nullptr;
+                float dx = 0.0f, dy = 0.0f;
+                for (int j = 0; j < 2; ++j)
+                    for (int i = 0; i < 2; ++i) {
+                        const int cx = 2 * x + i, cy = 2 * y + j;
+                        if (cx >= child_w || cy >= child_h) continue;
+                        const float* c = surface.row(child_base + cy) + 4 * size_t(cx);
+                        if (c[0] > 0.0f && (!best || c[0] > best[0])) {
+                            best = c;
+                            dx = i == 0 ? half_child : -half_child;
+                            dy = j == 0 ? half_child : -half_child;
+                        }
+                    }
+                if (!best) continue;
+                const float rd = (best[0] + best[1] * dx) + best[2] * dy;
+                if (!(rd > 0.0f)) continue; // the plane leaves the view before the centre
+                t[0] = rd;
+                t[1] = best[1];
+                t[2] = best[2];
+            }
+        }
+    });
+}
+
 void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& ws) {
     const GBuffer& g = in.gbuffer;
     const Projection& proj = in.projection;
     const int W = g.width(), H = g.height();
+    const bool coarse = in.params.horizon.lod_pixels > 0.0f;
+    const int levels = coarse ? HorizonJob::kMaxLod : 0;
+    const int Hp = padded_rows(H);
     FloatPlane& surface = ws.horizon.surface;
-    surface.resize(4 * W, H);
+    surface.resize(4 * W, coarse ? 2 * Hp - (Hp >> levels) : H); // the rows up to level levels + 1
     inverse_eye_distance_plane(g, proj, in.threads, ws.horizon.rd);
     for_each_slope_row(ws.horizon.rd, in.threads, [&](int y, const float* dx, const float* dy) {
         const float* rd = ws.horizon.rd.row(y);
@@ -27,6 +83,9 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
             texel[3] = 0.0f;
         }
     });
+    for (int y = H; y < surface.height() && coarse; ++y) // level 0's padding rows: background
+        std::fill(surface.row(y), surface.row(y) + 4 * size_t(W), 0.0f);
+    for (int level = 1; level <= levels; ++level) build_level(surface, W, H, level, in.threads);
 
     const OcclusionParams& op = in.params.occlusion;
     const HorizonSampling& hp = in.params.horizon;
@@ -56,6 +115,10 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     j.bias_eye = op.bias * op.radius;
     j.thickness_eye = hp.thickness * op.radius;
     j.falloff_power = op.falloff_power;
+    j.lod_levels = levels;
+    j.inv_lod_pixels = coarse ? 1.0f / hp.lod_pixels : 0.0f;
+    for (int l = 0; l <= HorizonJob::kMaxLod; ++l)
+        j.lod_base_row[l] = float(2 * Hp - ((2 * Hp) >> l));
     const HorizonRowsFn rows = in.path.horizon_rows;
     parallel_chunks(in.threads, H, kRowGrain, [&](int y0, int y1) { rows(j, y0, y1); });
 }

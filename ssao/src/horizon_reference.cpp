@@ -52,6 +52,27 @@ inline float occlusion_falloff(const HorizonJob& j, float distance) {
     return w;
 }
 
+// The pyramid texel that holds pixel (tx, ty) at the level for a step `offset` pixels out: level
+// l >= 1 from lod_pixels 2^(l-1) on. Powers of two throughout, so every product is exact, and
+// level 0 gives the pixel itself and its centre (tx + 1/2, ty + 1/2).
+struct CoarseTexel {
+    float column, row, centre_x, centre_y;
+};
+inline CoarseTexel coarse_texel(const HorizonJob& j, float offset, float tx, float ty) {
+    if (j.lod_levels == 0) return {tx, ty, tx + 0.5f, ty + 0.5f};
+    const float ratio = offset * j.inv_lod_pixels;
+    float size = 1.0f, inv_size = 1.0f, base = 0.0f, threshold = 1.0f;
+    for (int l = 1; l <= j.lod_levels; ++l) {
+        const bool coarser = ratio >= threshold;
+        size = coarser ? size * 2.0f : size;
+        inv_size = coarser ? inv_size * 0.5f : inv_size;
+        base = coarser ? j.lod_base_row[l] : base;
+        threshold = threshold * 2.0f;
+    }
+    const float column = __builtin_floorf(tx * inv_size), row = __builtin_floorf(ty * inv_size);
+    return {column, base + row, (column + 0.5f) * size, (row + 0.5f) * size};
+}
+
 float ambient_occlusion(const HorizonJob& j, int x, int y) {
     const size_t at = size_t(y) * j.stride + size_t(x);
     const float* centre = j.surface + 4 * (size_t(y) * j.surface_stride + size_t(x));
@@ -130,10 +151,12 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
                     continue;
                 // Plane fetch: the texel's surface plane intersected with q's view ray.
                 const float tx = __builtin_floorf(qx), ty = __builtin_floorf(qy);
-                const float* texel = j.surface + 4 * (size_t(ty) * j.surface_stride + size_t(tx));
+                const CoarseTexel c = coarse_texel(j, offset, tx, ty);
+                const float* texel =
+                    j.surface + 4 * (size_t(c.row) * j.surface_stride + size_t(c.column));
                 if (!(texel[0] > 0.0f)) continue; // background
                 const float rd =
-                    (texel[0] + texel[1] * (qx - (tx + 0.5f))) + texel[2] * (qy - (ty + 0.5f));
+                    (texel[0] + texel[1] * (qx - c.centre_x)) + texel[2] * (qy - c.centre_y);
                 if (!(rd > 0.0f)) continue;
                 // The sample is q's view ray r(q) = (ndc_x / P00, ndc_y / P11, -1) over rd, so
                 // e = r(q) - F rd = rd (sample - F) points at it without a division by rd, and one

@@ -109,23 +109,42 @@ struct StepBatch {
 
 // Pass 1 of a step `signed_offset` pixels from the pixel centre along the slice: the surface point
 // and its horizon cosine and sine. No branch: which lanes are masked off is data-dependent.
-inline void fetch_step(const HorizonJob& j, const PixelFrame& px, const Slice& sl, F signed_offset,
-                       StepBatch& b, int k) {
+inline void fetch_step(const HorizonJob& j, const PixelFrame& px, const Slice& sl, F offset,
+                       bool positive, StepBatch& b, int k) {
     const F one = L::set1(1.0f), zero = L::zero(), half = L::set1(0.5f);
+    const F signed_offset = positive ? offset : L::neg(offset);
     const F qx = L::add(px.cx, L::mul(signed_offset, sl.cos_phi));
     const F qy = L::add(px.cy, L::mul(signed_offset, sl.sin_phi));
     M m = L::mand(L::mand(L::ge(qx, zero), L::lt(qx, L::set1(float(j.width)))),
                   L::mand(L::ge(qy, zero), L::lt(qy, L::set1(float(j.height)))));
     m = L::mand(m, sl.valid);
     const F tx = L::floor(qx), ty = L::floor(qy);
+    F column = tx, row = ty, centre_x = L::add(tx, half), centre_y = L::add(ty, half);
+    if (j.lod_levels > 0) {
+        const F ratio = L::mul(offset, L::set1(j.inv_lod_pixels));
+        F size = one, inv_size = one, base = zero;
+        float threshold = 1.0f;
+        for (int l = 1; l <= j.lod_levels; ++l) {
+            const M coarser = L::ge(ratio, L::set1(threshold));
+            size = L::select(coarser, L::mul(size, L::set1(2.0f)), size);
+            inv_size = L::select(coarser, L::mul(inv_size, half), inv_size);
+            base = L::select(coarser, L::set1(j.lod_base_row[l]), base);
+            threshold = threshold * 2.0f;
+        }
+        column = L::floor(L::mul(tx, inv_size));
+        const F level_row = L::floor(L::mul(ty, inv_size));
+        row = L::add(base, level_row);
+        centre_x = L::mul(L::add(column, half), size);
+        centre_y = L::mul(L::add(level_row, half), size);
+    }
     // Masked lanes load texel 0 (in bounds): every lane loads.
-    const I index = L::imul_add(L::to_int(L::select(m, ty, zero)), int(j.surface_stride),
-                                L::to_int(L::select(m, tx, zero)));
+    const I index = L::imul_add(L::to_int(L::select(m, row, zero)), int(j.surface_stride),
+                                L::to_int(L::select(m, column, zero)));
     F rd_texel, slope_x, slope_y;
     L::gather_texel3(j.surface, index, rd_texel, slope_x, slope_y);
     m = L::mand(m, L::gt(rd_texel, zero));
-    const F rd = L::add(L::add(rd_texel, L::mul(slope_x, L::sub(qx, L::add(tx, half)))),
-                        L::mul(slope_y, L::sub(qy, L::add(ty, half))));
+    const F rd = L::add(L::add(rd_texel, L::mul(slope_x, L::sub(qx, centre_x))),
+                        L::mul(slope_y, L::sub(qy, centre_y)));
     m = L::mand(m, L::gt(rd, zero));
     // e = r(q) - F rd = rd (sample - F): one square root and one division per step.
     const F ndc_x = L::sub(L::mul(qx, L::set1(j.two_over_width)), one);
@@ -172,8 +191,8 @@ inline void rise_step(StepBatch& b, int k, F& cos_cur) {
 inline void arc_step(const HorizonJob& j, const Slice& sl, bool positive, StepBatch& b, int k) {
     if (!L::any(b.rises[k])) return;
     const F h_abs = det::acos<L>(b.cos_h[k]);
-    b.a[k] = arc_measure(positive ? h_abs : L::neg(h_abs), b.cos_h[k], b.sin_h[k], sl.cos_g,
-                         sl.sin_g);
+    b.a[k] =
+        arc_measure(positive ? h_abs : L::neg(h_abs), b.cos_h[k], b.sin_h[k], sl.cos_g, sl.sin_g);
     if (j.thickness_eye > 0.0f) {
         const F hb_abs = det::acos<L>(b.cos_b[k]);
         b.a_back[k] = arc_measure(positive ? hb_abs : L::neg(hb_abs), b.cos_b[k], b.a_back[k],
@@ -269,8 +288,8 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
                     L::mul(L::add(L::set1(float(k0 + k)), xi_step), L::set1(j.inv_steps));
                 const F offset =
                     L::mul(j.quadratic_spacing ? L::mul(fraction, fraction) : fraction, radius_px);
-                fetch_step(j, px, slice, offset, batch[0], k);
-                fetch_step(j, px, slice, L::neg(offset), batch[1], k);
+                fetch_step(j, px, slice, offset, true, batch[0], k);
+                fetch_step(j, px, slice, offset, false, batch[1], k);
             }
             F cos_scan[2] = {sides[0].cos_cur, sides[1].cos_cur};
             for (int k = 0; k < count; ++k) {

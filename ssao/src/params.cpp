@@ -44,6 +44,9 @@ void validate(const SsaoParams& p) {
         bad("horizon_spacing_power", text(h.spacing_power), "1..2");
     if (!std::isfinite(h.thickness) || h.thickness < 0.0f || h.thickness > 100.0f)
         bad("horizon_thickness", text(h.thickness), "0..100");
+    if (!std::isfinite(h.lod_pixels) ||
+        !(h.lod_pixels == 0.0f || (h.lod_pixels >= 1.0f && h.lod_pixels <= 4096.0f)))
+        bad("horizon_lod_pixels", text(h.lod_pixels), "0 or 1..4096");
     const BlurParams& b = p.blur;
     if (b.mode != BlurMode::none && b.mode != BlurMode::box && b.mode != BlurMode::depth &&
         b.mode != BlurMode::plane)

@@ -70,6 +70,12 @@ struct HorizonJob {
     float radius, inv_radius, bias_eye;
     float thickness_eye; // HorizonSampling::thickness * R, 0 = solid
     int falloff_power;
+    // The surface pyramid (HorizonSampling::lod_pixels): levels 1..lod_levels follow level 0 in
+    // `surface`, level l's first row at lod_base_row[l]; 0 levels = full resolution only.
+    static constexpr int kMaxLod = 5;
+    int lod_levels;
+    float inv_lod_pixels;
+    float lod_base_row[kMaxLod + 1];
 };
 
 struct BlurJob {

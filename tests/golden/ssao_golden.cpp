@@ -76,11 +76,12 @@ SsaoParams pin(int samples, float radius, float bias, int falloff_power, int noi
 // defaults (it is not read).
 SsaoParams pin_horizon(int slices, int steps, int spacing_power, uint64_t seed, float radius,
                        float bias, int falloff_power, int blur_size, float blur_depth_tolerance,
-                       float blur_plane_tolerance, float thickness = 0.0f) {
+                       float blur_plane_tolerance, float thickness = 0.0f,
+                       float lod_pixels = 0.0f) {
     SsaoParams p;
     auto& [p_method, p_occlusion, p_sampling, p_horizon, p_blur] = p;
     auto& [p_radius, p_bias, p_falloff] = p_occlusion;
-    auto& [p_slices, p_steps, p_spacing, p_seed, p_thickness] = p_horizon;
+    auto& [p_slices, p_steps, p_spacing, p_seed, p_thickness, p_lod] = p_horizon;
     auto& [p_blur_mode, p_blur_size, p_tolerance, p_plane_tolerance] = p_blur;
     p_method = AoMethod::horizon;
     p_sampling = SeedSampling{}; // read by the seed method only
@@ -92,6 +93,7 @@ SsaoParams pin_horizon(int slices, int steps, int spacing_power, uint64_t seed, 
     p_spacing = spacing_power;
     p_seed = seed;
     p_thickness = thickness;
+    p_lod = lod_pixels;
     p_blur_mode = BlurMode::box;
     p_blur_size = blur_size;
     p_tolerance = blur_depth_tolerance;
@@ -131,6 +133,9 @@ const std::vector<Case>& all_cases() {
          pin_horizon(1, 5, 2, 3, 0.2f, 0.0f, 0, 0, 0.1f, 0.002f), true},
         {"horizon_thin_ogre", "shared/meshes/ogre.view", 320, 180,
          pin_horizon(2, 12, 2, 9, 3.0f, 0.02f, 1, 3, 0.05f, 0.003f, 0.25f), true},
+        // Coarse fetches from 4 pixels on (levels 1..5 all reached at this radius).
+        {"horizon_lod_sponza", "shared/meshes/sponza.view", 480, 270,
+         pin_horizon(3, 10, 2, 4, 2.0f, 0.02f, 1, 3, 0.05f, 0.003f, 0.0f, 4.0f), true},
     };
     return cases;
 }
@@ -155,12 +160,12 @@ std::string params_text(const SsaoParams& p) {
         std::snprintf(buf, sizeof buf,
                       "method=horizon slices=%d steps=%d spacing_power=%d seed=%llu radius=%.9g "
                       "bias=%.9g falloff_power=%d blur_size=%d blur_depth_tolerance=%.9g "
-                      "blur_plane_tolerance=%.9g thickness=%.9g",
+                      "blur_plane_tolerance=%.9g thickness=%.9g lod_pixels=%.9g",
                       p.horizon.slices, p.horizon.steps, p.horizon.spacing_power,
                       (unsigned long long)p.horizon.seed, double(p.occlusion.radius),
                       double(p.occlusion.bias), p.occlusion.falloff_power, p.blur.size,
                       double(p.blur.depth_tolerance), double(p.blur.plane_tolerance),
-                      double(p.horizon.thickness));
+                      double(p.horizon.thickness), double(p.horizon.lod_pixels));
         return buf;
     }
     std::snprintf(buf, sizeof buf,

@@ -165,6 +165,11 @@ std::vector<AoOption> make_table() {
                            "them beyond it, 0 = solid",
                            Bounds<float>{0.0f, 100.0f},
                            [](P& p) -> float& { return p.horizon.thickness; }));
+    t.push_back(number_row("--horizon-lod", "horizon_lod_pixels", kHorizon, "P",
+                           "steps P pixels or more out fetch a coarser level of the surface "
+                           "(level l from P 2^(l-1), up to 32x32 pixels), 0 = full resolution",
+                           Bounds<float>{0.0f, 4096.0f},
+                           [](P& p) -> float& { return p.horizon.lod_pixels; }));
     // The blur.
     t.push_back(choice_row("--blur", "blur", kBlur, "MODE", "blur after AO", kBlurModes,
                            &parse_blur_mode, [](P& p) -> BlurMode& { return p.blur.mode; }));

@@ -54,6 +54,12 @@ struct HorizonSampling {
     // only the directions that pass within this depth behind it, so rays can pass behind thin
     // objects. 0: everything behind the depth buffer is solid.
     float thickness = 0.0f;
+    // Coarse fetches, 0 or 1..4096 pixels: a step this many pixels or more from the pixel fetches
+    // level 1 of a pyramid of the surface planes (2x2 pixels a texel), twice as far level 2, and so
+    // on up to level 5 (32x32), which keeps a large radius's fetches in cache. Each coarse texel
+    // carries the plane of the nearest of its four children, so planes are fetched exactly at any
+    // level. 0: every step fetches the full-resolution surface.
+    float lod_pixels = 0.0f;
 };
 
 struct BlurParams {

@@ -408,6 +408,41 @@ TEST_CASE("raster: buffers are bit-identical for 1, 2, 3, 4 and 8 threads", "[ra
     }
 }
 
+TEST_CASE("raster: a requested profile changes no bit of the buffers", "[raster][shared]") {
+    for (const char* view : {"sponza.view", "teapot.view"}) {
+        const Scene s = load_scene(test::shared_mesh(view));
+        const glm::mat4 V = view_matrix(s.camera), P = projection_matrix(s.camera);
+        for (int threads : {1, 2, 3}) {
+            INFO(view << " threads " << threads);
+            RasterParams rp = viewport(s.camera.width, s.camera.height, threads);
+            RasterStats plain_stats, profiled_stats;
+            const GBuffer plain = rasterize(s.mesh, V, P, rp, &plain_stats);
+            RasterProfile prof;
+            prof.bin_entries = 12345; // overwritten
+            rp.profile = &prof;
+            GBuffer profiled;
+            rasterize(s.mesh, V, P, rp, profiled, &profiled_stats);
+            const FloatPlane* a[3] = {&plain.nx, &plain.ny, &plain.nz};
+            const FloatPlane* b[3] = {&profiled.nx, &profiled.ny, &profiled.nz};
+            CHECK(hash_plane(plain.depth) == hash_plane(profiled.depth));
+            CHECK(hash_planes(a, 3) == hash_planes(b, 3));
+            CHECK(hash_plane(plain.prim_id) == hash_plane(profiled.prim_id));
+            CHECK(plain_stats.triangles_rasterized == profiled_stats.triangles_rasterized);
+            // What a profile holds, not how long anything took.
+            CHECK(prof.bin_entries != 12345);
+            CHECK(prof.bin_entries >= profiled_stats.triangles_rasterized);
+            CHECK(prof.scratch_bytes > prof.bin_entries);
+            for (double ms : {prof.prepare_wall_ms, prof.vertex_wall_ms, prof.setup_wall_ms,
+                              prof.merge_wall_ms, prof.tiles_wall_ms, prof.vertex_ms, prof.setup_ms,
+                              prof.bin_sort_ms, prof.merge_ms, prof.clear_ms, prof.scan_ms,
+                              prof.resolve_ms, prof.wait_ms, prof.threads_cpu_ms})
+                CHECK(ms >= 0.0);
+            CHECK(prof.threads_wall_ms > 0.0);
+            if (threads == 1) CHECK(prof.wait_ms == 0.0); // nothing to wait for on one thread
+        }
+    }
+}
+
 TEST_CASE("raster: every supported tile kernel path gives the same buffers, others throw",
           "[raster][shared]") {
 #if defined(__aarch64__)

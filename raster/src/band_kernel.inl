@@ -19,12 +19,20 @@ inline void run_band(const BandJob& j) {
     const size_t stride = j.stride;
     const int xe =
         j.tx1 == j.width - 1 ? int(stride) : j.tx1 + 1; // the last column owns the padding
+    int64_t t_phase = j.phase_ns ? profile_clock_ns() : 0;
+    auto phase_done = [&](int phase) {
+        if (!j.phase_ns) return;
+        const int64_t t = profile_clock_ns();
+        j.phase_ns[phase] += t - t_phase;
+        t_phase = t;
+    };
     for (int y = j.ty0; y <= j.ty1; ++y) {
         float* d = j.depth + size_t(y) * stride;
         uint32_t* p = j.prim + size_t(y) * stride;
         for (int x = j.tx0; x < xe; ++x) d[x] = 1.0f;
         for (int x = j.tx0; x < xe; ++x) p[x] = kNoRecord;
     }
+    phase_done(0);
     // Scan conversion. Until the resolve, prim_id holds the record of the visible set-up triangle
     // (a visibility buffer), so overdraw costs no normal interpolation.
     for (int c = 0; c < j.nchunks; ++c) {
@@ -66,8 +74,10 @@ inline void run_band(const BandJob& j) {
                         });
         }
     }
+    phase_done(1);
     // Resolve: eye normals once per visible pixel, and record -> input triangle.
     for (int y = j.ty0; y <= j.ty1; ++y) resolve_row(j, y, j.tx0, xe);
+    phase_done(2);
 }
 
 // The coverage count of one tile (count_coverage): how many of its triangles cover each pixel

@@ -137,7 +137,8 @@ void check_inputs(const Mesh& mesh, const RasterParams& params);
 // no clipping (each vertex is shared by about six triangles).
 void vertex_chunk(const FrameInputs& in, RasterFrame& f, int c);
 // Triangle set-up and binning, chunk c (needs every vertex chunk): clipping, snapping and attribute
-// planes into the frame's slots and f.chunks[c], each triangle binned as it is set up.
-void setup_chunk(const FrameInputs& in, RasterFrame& f, int c);
+// planes into the frame's slots and f.chunks[c], each triangle binned as it is set up. When
+// `sort_ns` is not null, the nanoseconds of the bins' sort are added to it (RasterProfile).
+void setup_chunk(const FrameInputs& in, RasterFrame& f, int c, int64_t* sort_ns = nullptr);
 
 } // namespace ssao::raster_detail

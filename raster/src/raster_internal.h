@@ -65,7 +65,13 @@ struct BandJob {
     float* depth;
     uint32_t* prim;
     float *nx, *ny, *nz;
+    // Profiling (RasterParams::profile): when not null, the nanoseconds the tile spent clearing,
+    // scan-converting and resolving are added to [0], [1], [2].
+    int64_t* phase_ns;
 };
+
+// The profile's clock (monotonic, ns), defined in rasterizer.cpp: one function for every kernel.
+int64_t profile_clock_ns();
 
 // The tile kernel per instruction set: band_sse41.cpp, band_avx2.cpp, band_avx512.cpp in x86-64
 // builds, band_neon.cpp in aarch64 builds (tile_kernels.h picks among those of the build).

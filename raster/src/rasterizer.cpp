@@ -26,6 +26,8 @@
 #include <thread>
 #include <vector>
 
+#include <time.h>
+
 #include "binning.h"
 #include "ssao/core/error.h"
 #include "ssao/core/parallel.h"
@@ -40,6 +42,12 @@ namespace {
 double now_ms() {
     using namespace std::chrono;
     return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+int64_t thread_cpu_ns() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return int64_t(t.tv_sec) * 1000000000 + t.tv_nsec;
 }
 
 struct FramePool {
@@ -151,6 +159,7 @@ BandJob band_job(const RasterFrame& f, int tile) {
     j.normals = f.normals;
     j.overflow_normals = f.overflow_normals.data();
     j.stride = 0;
+    j.phase_ns = nullptr;
     j.depth = nullptr;
     j.prim = nullptr;
     j.nx = j.ny = j.nz = nullptr;
@@ -158,6 +167,13 @@ BandJob band_job(const RasterFrame& f, int tile) {
 }
 
 } // namespace
+
+namespace raster_detail {
+int64_t profile_clock_ns() {
+    using namespace std::chrono;
+    return duration_cast<nanoseconds>(steady_clock::now().time_since_epoch()).count();
+}
+} // namespace raster_detail
 
 SimdPath resolve_raster_path(SimdPath requested) {
     const SimdPath path = resolve_simd_path(requested); // throws when this CPU lacks it
@@ -176,6 +192,8 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
     RasterStats st;
     st.path = resolve_raster_path(params.path); // before anything is written
     const BandKernel kernel = tile_kernel(st.path);
+    const bool timed = params.profile != nullptr;
+    const int64_t start_ns = timed ? profile_clock_ns() : 0;
     const double t0 = now_ms();
     FrameLease lease;
     RasterFrame& f = *lease;
@@ -195,7 +213,17 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
     std::exception_ptr error;
     std::mutex error_lock;
     double t1 = t0;
-    auto wait_for = [&](const std::atomic<int>& count, int target) {
+    // Profiling: each thread sums its own task times and stage ends, added up when it leaves.
+    struct Times {
+        int64_t vertex = 0, setup = 0, sort = 0, merge = 0, tile[3] = {0, 0, 0}, wait = 0;
+        int64_t vertex_end = 0, setup_end = 0, merge_end = 0;
+        int64_t thread_wall = 0, thread_cpu = 0;
+    };
+    Times sum;
+    std::mutex sum_lock;
+    auto wait_for = [&](const std::atomic<int>& count, int target, Times& mine) {
+        if (count.load(std::memory_order_acquire) >= target) return true;
+        const int64_t w0 = timed ? profile_clock_ns() : 0;
         for (int spin = 0; count.load(std::memory_order_acquire) < target; ++spin) {
             if (failed.load(std::memory_order_relaxed)) return false;
             if (spin < 2048)
@@ -203,29 +231,49 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
             else
                 std::this_thread::yield();
         }
+        if (timed) mine.wait += profile_clock_ns() - w0;
         return true;
     };
     auto worker = [&] {
+        Times mine;
+        const int64_t wall0 = timed ? profile_clock_ns() : 0, cpu0 = timed ? thread_cpu_ns() : 0;
         for (;;) {
             const int k = next.fetch_add(1, std::memory_order_relaxed);
-            if (k >= total || failed.load(std::memory_order_relaxed)) return;
+            if (k >= total || failed.load(std::memory_order_relaxed)) break;
             try {
                 if (k < nv) {
+                    const int64_t a = timed ? profile_clock_ns() : 0;
                     vertex_chunk(in, f, k);
+                    if (timed) {
+                        const int64_t b = profile_clock_ns();
+                        mine.vertex += b - a;
+                        mine.vertex_end = std::max(mine.vertex_end, b);
+                    }
                     vertices_done.fetch_add(1, std::memory_order_release);
                 } else if (k < merge_task) {
-                    if (!wait_for(vertices_done, nv)) return;
-                    setup_chunk(in, f, k - nv);
+                    if (!wait_for(vertices_done, nv, mine)) break;
+                    const int64_t a = timed ? profile_clock_ns() : 0;
+                    setup_chunk(in, f, k - nv, timed ? &mine.sort : nullptr);
+                    if (timed) {
+                        const int64_t b = profile_clock_ns();
+                        mine.setup += b - a;
+                        mine.setup_end = std::max(mine.setup_end, b);
+                    }
                     triangles_done.fetch_add(1, std::memory_order_release);
                 } else if (k == merge_task) {
-                    if (!wait_for(triangles_done, nt)) return;
+                    if (!wait_for(triangles_done, nt, mine)) break;
+                    const int64_t a = timed ? profile_clock_ns() : 0;
                     merge_chunks(in, f, st);
                     for (FloatPlane* p : {&g.depth, &g.nx, &g.ny, &g.nz}) p->resize(W, H);
                     g.prim_id.resize(W, H);
+                    if (timed) {
+                        mine.merge_end = profile_clock_ns();
+                        mine.merge += mine.merge_end - a;
+                    }
                     t1 = now_ms();
                     merged.store(1, std::memory_order_release);
                 } else {
-                    if (!wait_for(merged, 1)) return;
+                    if (!wait_for(merged, 1, mine)) break;
                     BandJob j = band_job(f, k - merge_task - 1);
                     j.stride = g.depth.stride();
                     j.depth = g.depth.data();
@@ -233,16 +281,33 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
                     j.nx = g.nx.data();
                     j.ny = g.ny.data();
                     j.nz = g.nz.data();
+                    j.phase_ns = timed ? mine.tile : nullptr;
                     kernel(j);
                 }
             } catch (...) {
                 std::lock_guard<std::mutex> guard(error_lock);
                 if (!error) error = std::current_exception();
                 failed.store(true);
-                return;
+                break;
             }
         }
+        if (!timed) return;
+        mine.thread_cpu = thread_cpu_ns() - cpu0;
+        mine.thread_wall = profile_clock_ns() - wall0;
+        std::lock_guard<std::mutex> guard(sum_lock);
+        sum.thread_wall += mine.thread_wall;
+        sum.thread_cpu += mine.thread_cpu;
+        sum.vertex += mine.vertex;
+        sum.setup += mine.setup;
+        sum.sort += mine.sort;
+        sum.merge += mine.merge;
+        for (int i = 0; i < 3; ++i) sum.tile[i] += mine.tile[i];
+        sum.wait += mine.wait;
+        sum.vertex_end = std::max(sum.vertex_end, mine.vertex_end);
+        sum.setup_end = std::max(sum.setup_end, mine.setup_end);
+        sum.merge_end = std::max(sum.merge_end, mine.merge_end);
     };
+    const int64_t parallel_ns = timed ? profile_clock_ns() : 0;
     if (threads == 1)
         worker();
     else
@@ -250,6 +315,36 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
     if (error) std::rethrow_exception(error);
     st.setup_ms = t1 - t0;
     st.raster_ms = now_ms() - t1; // scan conversion and the resolve, fused per tile
+    if (timed) {
+        const int64_t end_ns = profile_clock_ns();
+        // A stage without tasks (no vertices) ends where the previous one did.
+        const int64_t vertex_end = std::max(parallel_ns, sum.vertex_end);
+        const int64_t setup_end = std::max(vertex_end, sum.setup_end);
+        auto ms = [](int64_t ns) { return double(ns) * 1e-6; };
+        RasterProfile& p = *params.profile;
+        p = RasterProfile{};
+        p.prepare_wall_ms = ms(parallel_ns - start_ns);
+        p.vertex_wall_ms = ms(vertex_end - parallel_ns);
+        p.setup_wall_ms = ms(setup_end - vertex_end);
+        p.merge_wall_ms = ms(sum.merge_end - setup_end);
+        p.tiles_wall_ms = ms(end_ns - sum.merge_end);
+        p.vertex_ms = ms(sum.vertex);
+        p.setup_ms = ms(sum.setup - sum.sort);
+        p.bin_sort_ms = ms(sum.sort);
+        p.merge_ms = ms(sum.merge);
+        p.clear_ms = ms(sum.tile[0]);
+        p.scan_ms = ms(sum.tile[1]);
+        p.resolve_ms = ms(sum.tile[2]);
+        p.wait_ms = ms(sum.wait);
+        p.threads_wall_ms = ms(sum.thread_wall);
+        p.threads_cpu_ms = ms(sum.thread_cpu);
+        for (int c = 0; c < f.nchunks; ++c) p.bin_entries += f.chunks[size_t(c)].entries.size();
+        const VertexData& vd = f.vd;
+        p.scratch_bytes = vd.clip.size() * sizeof(vd.clip[0]) + vd.out.size() * sizeof(vd.out[0]) +
+                          (vd.eye_pos.size() + vd.eye_nrm.size()) * sizeof(glm::vec3) +
+                          st.triangles_rasterized * (sizeof(ScanTri) + sizeof(NormalPlane)) +
+                          p.bin_entries * (sizeof(uint64_t) + sizeof(uint32_t));
+    }
     if (stats) *stats = st;
 }
 

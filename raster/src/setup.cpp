@@ -209,7 +209,7 @@ bool finite4(const glm::dvec4& v) {
 
 } // namespace
 
-void setup_chunk(const FrameInputs& in, RasterFrame& f, int c) {
+void setup_chunk(const FrameInputs& in, RasterFrame& f, int c, int64_t* sort_ns) {
     const Setup& s = f.s;
     const Mesh& mesh = *in.mesh;
     const VertexData& vd = f.vd;
@@ -308,7 +308,9 @@ void setup_chunk(const FrameInputs& in, RasterFrame& f, int c) {
     }
     out.counts = counts;
     out.emitted = emitted;
+    const int64_t t_sort = sort_ns ? profile_clock_ns() : 0;
     finish_bins(s, out);
+    if (sort_ns) *sort_ns += profile_clock_ns() - t_sort;
 }
 
 void check_inputs(const Mesh& mesh, const RasterParams& params) {

@@ -22,6 +22,41 @@ struct GBuffer {
     int height() const { return depth.height(); }
 };
 
+// Where one frame's time went, for benchmarks: rasterize fills it when RasterParams::profile
+// points to one, at the cost of a monotonic clock read around each task (about 400 reads for
+// sponza at 1920x1080) and two CPU clock reads per thread; the buffers' bits are the same either
+// way. A frame runs four stages one after the other, each spread over the threads: their wall
+// times add up to the call's. Inside a stage the tasks run in parallel, so the work of each phase
+// is the sum over the threads of the monotonic time its tasks took (a thread-time sum; on one
+// thread it is the phase's wall time). A thread's CPU clock is not read per task: on a VM it can
+// cost microseconds a read, which would distort the short phases. threads_cpu_ms against
+// threads_wall_ms tells how much of the thread-time sums was spent preempted.
+struct RasterProfile {
+    // Wall time, ms. prepare: checks and sizing before the threads start; vertex: until the last
+    // vertex chunk is done (includes waking the pool's threads); setup: until the last triangle
+    // chunk is set up and binned; merge: the chunks' bins merged, the G-buffer sized; tiles:
+    // until the last tile is resolved and the threads have joined.
+    double prepare_wall_ms = 0, vertex_wall_ms = 0, setup_wall_ms = 0, merge_wall_ms = 0,
+           tiles_wall_ms = 0;
+    // Thread-time sums, ms. vertex: transform, outcodes, window positions. setup: clipping,
+    // snapping, depth and normal planes, and placing each triangle in the tiles it touches (one
+    // loop: the placement runs while the triangle is in registers). bin_sort: each chunk's
+    // counting sort of its placed triangles by tile. merge: as the wall time. clear: a tile's
+    // depth and record rows to their clear values. scan: edge functions and spans, the depth test,
+    // depth and record writes. resolve: records to normals and input triangle indices, the normal
+    // writes. wait: threads spinning for an earlier stage to finish.
+    double vertex_ms = 0, setup_ms = 0, bin_sort_ms = 0, merge_ms = 0, clear_ms = 0, scan_ms = 0,
+           resolve_ms = 0, wait_ms = 0;
+    // Sums over the threads of the time each spent in the frame's tasks, by the monotonic clock
+    // and by the thread's CPU clock.
+    double threads_wall_ms = 0, threads_cpu_ms = 0;
+    size_t bin_entries = 0; // (tile, triangle) pairs the tiles visit
+    // Set-up records written for the tiles to read back: per vertex (clip position, window
+    // position, eye normal or position), per set-up triangle (scan and normal planes), per bin
+    // entry. Not counted: the G-buffer and the mesh.
+    size_t scratch_bytes = 0;
+};
+
 struct RasterParams {
     int width = 0, height = 0;
     int threads = 1; // 1 = serial, no pool
@@ -31,6 +66,9 @@ struct RasterParams {
     // avx2 and avx512; neon on aarch64, its only one). All give the same bits. A path this CPU
     // lacks throws ssao::Error (resolve_simd_path).
     SimdPath path = SimdPath::automatic;
+    // When set, rasterize overwrites *profile with the frame's time split (count_coverage
+    // ignores it).
+    RasterProfile* profile = nullptr;
 };
 
 struct RasterStats {

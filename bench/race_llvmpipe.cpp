@@ -6,9 +6,11 @@
 // timed frame per request on a pipe; the parent alternates its own frame with a worker's, so both
 // see the same machine load. Every pass is bounded by glFinish on the GL side.
 //
-// Usage: race_llvmpipe [FILE.view] [--width W] [--height H] [--samples N] [--blur none|box|depth]
-//                      [--runs K]
+// Usage: race_llvmpipe [FILE.view | --heavy] [--width W] [--height H] [--samples N]
+//                      [--blur none|box|depth] [--runs K]
 // Default: ../shared/meshes/sponza.view at 1920x1080, 16 samples, box blur, 9 timed runs each.
+// --heavy: the generated heavy scene of raster_bench (heavy_scene.h, 1.3 million triangles)
+// instead of a file.
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -22,6 +24,7 @@
 #include <unistd.h>
 
 #include "bench_util.h"
+#include "heavy_scene.h"
 #include "ssao/ao/pipeline.h"
 #include "ssao/glsl_twin/gl_renderer.h"
 #include "ssao/scenes/scene.h"
@@ -32,6 +35,7 @@ namespace {
 
 struct Options {
     std::string file;
+    bool heavy = false;
     int width = 1920, height = 1080, samples = 16, runs = 9;
     BlurMode blur = BlurMode::box;
 };
@@ -65,6 +69,8 @@ Options parse(int argc, char** argv, int first) {
             o.runs = parse_int("--runs", value(), 1, 1000);
         else if (a == "--blur")
             o.blur = parse_blur_mode(value());
+        else if (a == "--heavy")
+            o.heavy = true;
         else if (!a.empty() && a[0] == '-')
             throw Error("unknown option " + a);
         else
@@ -80,7 +86,7 @@ struct Setup {
 };
 
 Setup load(const Options& o) {
-    Setup s{load_scene(o.file), {}, {}};
+    Setup s{o.heavy ? bench::heavy_scene(o.width, o.height) : load_scene(o.file), {}, {}};
     s.camera = s.scene.camera;
     s.camera.width = o.width;
     s.camera.height = o.height;
@@ -209,11 +215,13 @@ int race(int argc, char** argv) {
                                       "--height",  std::to_string(o.height),
                                       "--samples", std::to_string(o.samples),
                                       "--blur",    to_string(o.blur)};
+    if (o.heavy) wargs.push_back("--heavy");
     std::printf(
         "race: %s, %dx%d, %zu triangles, %d samples, radius %g, %s blur; %d timed runs each "
         "(after 2 untimed), ours and llvmpipe alternating; medians in ms\n",
-        o.file.c_str(), o.width, o.height, s.scene.mesh.triangle_count(), o.samples,
-        s.params.occlusion.radius, to_string(o.blur), o.runs);
+        o.heavy ? "heavy scene (generated)" : o.file.c_str(), o.width, o.height,
+        s.scene.mesh.triangle_count(), o.samples, s.params.occlusion.radius, to_string(o.blur),
+        o.runs);
     cpu_set_t all;
     sched_getaffinity(0, sizeof all, &all);
     struct Pairing {
@@ -245,6 +253,9 @@ int race(int argc, char** argv) {
         print_row("SSAO", ours.s, gl.s);
         print_row("blur", ours.b, gl.b);
         print_row("frame", ours.total, gl.total);
+        const double tris = double(s.scene.mesh.triangle_count());
+        std::printf("\nG-buffer pass, million triangles per second: ours %.2f, llvmpipe %.2f\n",
+                    tris / bench::median(ours.g) / 1e3, tris / bench::median(gl.g) / 1e3);
     }
     std::printf(
         "\nratio = llvmpipe / ours (how many times faster ours is); frame = median of per-run "

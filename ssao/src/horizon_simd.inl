@@ -120,8 +120,9 @@ inline void fetch_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
     m = L::mand(m, sl.valid);
     const F tx = L::floor(qx), ty = L::floor(qy);
     F column = tx, row = ty, centre_x = L::add(tx, half), centre_y = L::add(ty, half);
-    if (j.lod_levels > 0) {
-        const F ratio = L::mul(offset, L::set1(j.inv_lod_pixels));
+    const F ratio = L::mul(offset, L::set1(j.inv_lod_pixels));
+    // Level 0 in every lane (the steps near the pixel) is the full-resolution fetch, bit for bit.
+    if (j.lod_levels > 0 && L::any(L::ge(ratio, one))) {
         F size = one, inv_size = one, base = zero;
         float threshold = 1.0f;
         for (int l = 1; l <= j.lod_levels; ++l) {

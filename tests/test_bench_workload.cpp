@@ -133,3 +133,36 @@ TEST_CASE("bench workload: the extended workload loads the shared meshes it was 
     CHECK_THROWS_WITH(workload::extended_workload(test::output_dir() / "no-meshes"),
                       Catch::Contains("is missing"));
 }
+
+// The frame workload (part of `--extended`): sponza at the library's default preset, expected
+// hashes at 1920x1080 and 3840x2160 and nowhere else.
+TEST_CASE("bench workload: the frame workload is sponza at the default preset, at 1080p and 4K",
+          "[bench]") {
+    const std::filesystem::path meshes = test::shared_dir() / "meshes";
+    const workload::Workload w = workload::frame_workload(meshes, 64, 36);
+    REQUIRE(w.items.size() == 1);
+    CHECK(w.scenes[0].name == "sponza");
+    CHECK(workload::check_scene_files(w).empty());
+    CHECK(w.expected.empty());
+    CHECK(!workload::check_frame(w, w.items[0].name, {}).empty());
+    // Every field as the library's defaults would set it, so the frame is the default preset's.
+    const SsaoParams defaults;
+    const SsaoParams& p = w.items[0].params;
+    CHECK(p.method == defaults.method);
+    CHECK(p.sampling.samples == defaults.sampling.samples);
+    CHECK(p.sampling.noise_size == defaults.sampling.noise_size);
+    CHECK(p.sampling.hemisphere == defaults.sampling.hemisphere);
+    CHECK(p.occlusion.bias == defaults.occlusion.bias);
+    CHECK(p.occlusion.falloff_power == defaults.occlusion.falloff_power);
+    CHECK(p.blur.mode == defaults.blur.mode);
+    CHECK(blur_footprint(p) == blur_footprint(defaults));
+    for (auto [width, height] : {std::pair{workload::kWidth, workload::kHeight},
+                                 std::pair{workload::kFrame4kWidth, workload::kFrame4kHeight}}) {
+        const workload::Workload full = workload::frame_workload(meshes, width, height);
+        CHECK(full.scenes[0].camera.width == width);
+        CHECK(full.scenes[0].camera.height == height);
+        REQUIRE(full.expected.size() == 1);
+        CHECK(workload::find_expected(full, "sponza/light") != nullptr);
+        CHECK(workload::hash_marker(full) == "frame-" + std::to_string(height));
+    }
+}

@@ -462,7 +462,7 @@ int print_hashes(const std::vector<Workload>& workloads, int threads, SimdPath k
         out.push_back("// ssao bench --print-hashes: workload " + w.version + " (" + w.name +
                       ") at " + std::to_string(w.width) + "x" + std::to_string(w.height) +
                       ", ssao " SSAO_VERSION);
-        out.push_back("// paste between the @@" + w.name +
+        out.push_back("// paste between the @@" + workload::hash_marker(w) +
                       "-hashes and @@end lines of tool/include/ssao/tool/bench_workload.h");
         for (const Item& item : w.items) {
             const workload::BenchScene& s = w.scenes[item.scene];
@@ -507,8 +507,10 @@ bool parse(int argc, char** argv, BenchOptions& o) {
     app.add_flag("--json", o.json, "print the full record as one JSON object on stdout");
     app.add_flag("--extended", o.extended,
                  "also run the extended workload " + std::string(workload::kExtendedVersion) +
-                     " on the five shared meshes (not part of the tool: --meshes DIR, or "
-                     "$SSAO_SHARED_DIR/meshes)");
+                     " on the five shared meshes and the frame workload " +
+                     std::string(workload::kFrameVersion) +
+                     " (sponza at the default preset, 1920x1080 and 3840x2160); the meshes are "
+                     "not part of the tool: --meshes DIR, or $SSAO_SHARED_DIR/meshes");
     app.add_option("--meshes", o.meshes,
                    "the shared meshes folder; implies --extended (default: "
                    "$SSAO_SHARED_DIR/meshes)")
@@ -532,7 +534,13 @@ int bench_command(int argc, char** argv) {
 
     std::vector<Workload> workloads;
     workloads.push_back(workload::standard_workload());
-    if (o.extended) workloads.push_back(workload::extended_workload(meshes_dir(o)));
+    if (o.extended) {
+        const std::filesystem::path meshes = meshes_dir(o);
+        workloads.push_back(workload::extended_workload(meshes));
+        workloads.push_back(workload::frame_workload(meshes, workload::kWidth, workload::kHeight));
+        workloads.push_back(
+            workload::frame_workload(meshes, workload::kFrame4kWidth, workload::kFrame4kHeight));
+    }
     if (o.print_hashes) return print_hashes(workloads, threads_mt, o.simd);
 
     const std::string date = utc_now();

@@ -27,6 +27,8 @@ namespace ssao::workload {
 constexpr int kWidth = 1920, kHeight = 1080;
 constexpr const char* kStandardVersion = "ssao-bench-1";
 constexpr const char* kExtendedVersion = "ssao-bench-ext-2";
+constexpr const char* kFrameVersion = "ssao-bench-frame-1";
+constexpr int kFrame4kWidth = 3840, kFrame4kHeight = 2160;
 
 // --- the two parameter presets -------------------------------------------------------------------
 
@@ -231,45 +233,94 @@ inline Workload standard_workload(int width = kWidth, int height = kHeight) {
     return w;
 }
 
-// The five meshes of ../shared/meshes with their own .view cameras (at 1920 x 1080), heavy preset
-// each, radius pinned per mesh (3 % of its bounding-box diagonal, rounded). The file sizes are
-// checked before anything is loaded. Throws ssao::Error when a file is missing.
-inline Workload extended_workload(const std::filesystem::path& meshes, int width = kWidth,
-                                  int height = kHeight) {
-    struct Def {
-        const char* name;
-        const char* file;
-        uintmax_t bytes;
-        float radius;
-    };
-    static const Def defs[] = {
+namespace detail {
+
+// One of the five meshes of ../shared/meshes with its own .view camera, its file size checked first
+// (a different file is a different workload) and its SSAO radius pinned (3 % of its bounding-box
+// diagonal, rounded). Throws ssao::Error when a file is missing.
+struct SharedMesh {
+    const char* name;
+    const char* file;
+    uintmax_t bytes;
+    float radius;
+};
+
+inline const SharedMesh (&shared_meshes())[5] {
+    static const SharedMesh defs[5] = {
         {"sponza", "sponza.obj", 7607063u, 1.25f},
         {"bun_zipper", "bun_zipper.ply", 3033193u, 0.0075f},
         {"CornellBox-Original", "CornellBox-Original.obj", 2849u, 0.105f},
         {"ogre", "ogre.obj", 3723236u, 1.37f},
         {"teapot", "teapot.obj", 210614u, 0.246f},
     };
+    return defs;
+}
+
+inline BenchScene shared_scene(const std::filesystem::path& meshes, const SharedMesh& d, int width,
+                               int height) {
+    const std::filesystem::path view = meshes / (std::string(d.name) + ".view");
+    const std::filesystem::path file = meshes / d.file;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec) || !std::filesystem::is_regular_file(view, ec))
+        throw Error("bench --extended: " + file.string() + " or " + view.string() +
+                    " is missing (--meshes DIR or SSAO_SHARED_DIR names the folder)");
+    Scene s = load_scene(view);
+    BenchScene b{d.name, std::move(s.mesh), s.camera, d.radius, file, d.bytes};
+    b.camera.width = width;
+    b.camera.height = height;
+    return b;
+}
+
+} // namespace detail
+
+// The five meshes of ../shared/meshes with their own .view cameras (at 1920 x 1080), heavy preset
+// each, radius pinned per mesh. The file sizes are checked before anything is loaded. Throws
+// ssao::Error when a file is missing.
+inline Workload extended_workload(const std::filesystem::path& meshes, int width = kWidth,
+                                  int height = kHeight) {
     Workload w;
     w.name = "extended";
     w.version = kExtendedVersion;
     w.width = width;
     w.height = height;
-    for (const Def& d : defs) {
-        const std::filesystem::path view = meshes / (std::string(d.name) + ".view");
-        const std::filesystem::path file = meshes / d.file;
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(file, ec) ||
-            !std::filesystem::is_regular_file(view, ec))
-            throw Error("bench --extended: " + file.string() + " or " + view.string() +
-                        " is missing (--meshes DIR or SSAO_SHARED_DIR names the folder)");
-        Scene s = load_scene(view);
-        BenchScene b{d.name, std::move(s.mesh), s.camera, d.radius, file, d.bytes};
-        b.camera.width = width;
-        b.camera.height = height;
-        w.scenes.push_back(std::move(b));
+    for (const detail::SharedMesh& d : detail::shared_meshes()) {
+        w.scenes.push_back(detail::shared_scene(meshes, d, width, height));
         add_items(w, w.scenes.size() - 1, {Preset::heavy});
     }
     if (width == kWidth && height == kHeight) w.expected = extended_expected();
+    return w;
+}
+
+inline std::vector<ExpectedHashes> frame_expected(int width, int height) {
+    // clang-format off
+    if (width == kWidth && height == kHeight)
+        return {
+        // @@frame-1080-hashes
+        {"sponza/light", {0xdb46a2878c8d3b2eu, 0xd6083f86dd73acefu, 0x7d4fa1b816e6aaccu, 0x6ad0e91891ee6068u, 0x251b16f7af3b044cu}},
+        // @@end
+        };
+    if (width == kFrame4kWidth && height == kFrame4kHeight)
+        return {
+        // @@frame-2160-hashes
+        {"sponza/light", {0x071a65da6205e4c6u, 0x958c451a98b8f831u, 0xf958c2c474e0b9b5u, 0xca1edef0c7f4e503u, 0xf493bc216981a851u}},
+        // @@end
+        };
+    // clang-format on
+    return {};
+}
+
+// The frame budget: sponza with its .view camera at the library's default preset (`light`: the
+// seed method, 8 samples, box blur), one workload per size, 1920 x 1080 and 3840 x 2160, the same
+// world radius at both. Part of `--extended`; expected hashes at those two sizes only.
+inline Workload frame_workload(const std::filesystem::path& meshes, int width, int height) {
+    Workload w;
+    w.name = "frame";
+    w.version = kFrameVersion;
+    w.width = width;
+    w.height = height;
+    w.scenes.push_back(detail::shared_scene(meshes, detail::shared_meshes()[0], width, height));
+    add_items(w, 0, {Preset::light});
+    w.expected = frame_expected(width, height);
     return w;
 }
 
@@ -319,7 +370,12 @@ inline std::vector<std::string> check_scene_files(const Workload& w) {
     return problems;
 }
 
-// One line of the table that standard_expected() / extended_expected() return.
+// The name of the marker lines that enclose the workload's hash table in this file.
+inline std::string hash_marker(const Workload& w) {
+    return w.name == "frame" ? "frame-" + std::to_string(w.height) : w.name;
+}
+
+// One line of the table that standard_expected() / extended_expected() / frame_expected() return.
 inline std::string hash_table_line(const std::string& item, const FrameHashes& h) {
     return "        {\"" + item + "\", {0x" + hash_hex(h.depth) + "u, 0x" + hash_hex(h.normal) +
            "u, 0x" + hash_hex(h.prim_id) + "u, 0x" + hash_hex(h.ao_raw) + "u, 0x" + hash_hex(h.ao) +

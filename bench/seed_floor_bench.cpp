@@ -1,0 +1,380 @@
+// The seed kernel against its floor: minimal AVX2 kernels of the seed method's per-sample
+// arithmetic (nothing else: the per-pixel frame is precomputed, there is no early-out and no
+// branch), run on the same depth buffer and timed frame by frame alternating with the library's
+// kernel, at 1920x1080 and 3840x2160 with the same world radius.
+//
+//   full    every operation of a seed sample (seed_reference.cpp, steps 2-5), branch-free; its
+//           output must be the library's raw AO bit for bit, which proves it does the same work
+//   fetch   projection, the occluder fetch and the depth comparison only (no reconstruction of
+//           the occluder, no tangent-plane test, no distance falloff): what the gathers cost
+//
+// Each comes with G pixel groups of 8 interleaved per sample (independent dependency chains for
+// the out-of-order core) and with the fetch as a hardware gather or as eight scalar loads.
+// Usage: seed_floor_bench [repeats=7] [samples=16] [radius as a fraction of the diagonal=0.05]
+//        [mesh=sponza]
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bench_util.h"
+#include "ssao/ao/pipeline.h"
+#include "ssao/ao/sampling.h"
+#include "ssao/ao/ssao.h"
+#include "ssao/ao/view_space.h"
+#include "ssao/core/parallel.h"
+#include "ssao/scenes/scene.h"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
+using namespace ssao;
+
+#if defined(__x86_64__)
+
+namespace {
+
+// The per-pixel state of the seed's sample loop, precomputed (untimed) with the reference's order
+// of operations: F in eye space, the viewer-facing normal and the kernel's tangent frame.
+struct PixelFrames {
+    size_t stride = 0;
+    std::vector<float> px, py, pz, nx, ny, nz, tx, ty, tz, bx, by, bz, foreground;
+};
+
+struct FloorJob {
+    int width = 0, height = 0, samples = 0;
+    size_t stride = 0;
+    const float* eye_inv_w = nullptr;
+    const PixelFrames* f = nullptr;
+    std::vector<float> kx, ky, kz;
+    float p00 = 0, p11 = 0, inv_p00 = 0, inv_p11 = 0, two_over_width = 0, two_over_height = 0;
+    float radius = 0, inv_radius = 0, bias_eye = 0;
+    float* out = nullptr;
+};
+
+float dot3(float ax, float ay, float az, float bx, float by, float bz) {
+    return ax * bx + ay * by + az * bz;
+}
+
+PixelFrames make_frames(const GBuffer& g, const Projection& proj, const ViewSpace& view,
+                        const std::vector<glm::vec3>& noise, int noise_size) {
+    PixelFrames f;
+    f.stride = g.depth.stride();
+    const size_t n = f.stride * size_t(g.height());
+    for (std::vector<float>* v : {&f.px, &f.py, &f.pz, &f.nx, &f.ny, &f.nz, &f.tx, &f.ty, &f.tz,
+                                  &f.bx, &f.by, &f.bz, &f.foreground})
+        v->assign(n, 0.0f);
+    for (int y = 0; y < g.height(); ++y) {
+        const float v = (float(y) + 0.5f) / float(g.height());
+        const float ndc_y_inv_p11 = (v * 2.0f - 1.0f) * proj.inv_p11;
+        for (int x = 0; x < g.width(); ++x) {
+            const size_t at = size_t(y) * f.stride + size_t(x);
+            f.foreground[at] = g.depth.at(x, y) < 1.0f ? 1.0f : 0.0f;
+            const float inv_w = view.eye_inv_w.at(x, y);
+            const float px = view.ndc_x_inv_p00[size_t(x)] * inv_w, py = ndc_y_inv_p11 * inv_w,
+                        pz = -inv_w;
+            float nx = g.nx.at(x, y), ny = g.ny.at(x, y), nz = g.nz.at(x, y);
+            if (dot3(nx, ny, nz, px, py, pz) > 0.0f) nx = -nx, ny = -ny, nz = -nz;
+            const glm::vec3 r = noise[size_t((y % noise_size) * noise_size + (x % noise_size))];
+            const float rn = dot3(r.x, r.y, r.z, nx, ny, nz);
+            float tx = r.x - nx * rn, ty = r.y - ny * rn, tz = r.z - nz * rn;
+            float t2 = dot3(tx, ty, tz, tx, ty, tz);
+            if (!(t2 > 1e-6f)) {
+                if (std::abs(nx) > 0.5f)
+                    tx = -ny, ty = nx, tz = 0.0f;
+                else
+                    tx = 0.0f, ty = -nz, tz = ny;
+                t2 = dot3(tx, ty, tz, tx, ty, tz);
+            }
+            const float s = 1.0f / std::sqrt(t2);
+            tx = tx * s, ty = ty * s, tz = tz * s;
+            f.px[at] = px, f.py[at] = py, f.pz[at] = pz;
+            f.nx[at] = nx, f.ny[at] = ny, f.nz[at] = nz;
+            f.tx[at] = tx, f.ty[at] = ty, f.tz[at] = tz;
+            f.bx[at] = ny * tz - nz * ty, f.by[at] = nz * tx - nx * tz,
+            f.bz[at] = nx * ty - ny * tx;
+        }
+    }
+    return f;
+}
+
+#define FLOOR_AVX2 __attribute__((target("avx2")))
+
+struct Group {
+    __m256 px, py, pz, nx, ny, nz, tx, ty, tz, bx, by, bz, fg, occ;
+};
+
+enum class Fetch { gather, scalar_loads };
+enum class Work { full, fetch_only };
+
+template <Fetch kFetch>
+FLOOR_AVX2 inline __m256 fetch(const float* base, __m256i idx, __m256 valid) {
+    if constexpr (kFetch == Fetch::gather) {
+        return _mm256_mask_i32gather_ps(_mm256_set1_ps(1.0f), base, idx, valid, 4);
+    } else { // invalid lanes index texel 0, then take the fallback
+        alignas(32) int i[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(i), idx);
+        const __m256 v = _mm256_set_ps(base[i[7]], base[i[6]], base[i[5]], base[i[4]], base[i[3]],
+                                       base[i[2]], base[i[1]], base[i[0]]);
+        return _mm256_blendv_ps(_mm256_set1_ps(1.0f), v, valid);
+    }
+}
+
+template <int G, Fetch kFetch, Work kWork>
+FLOOR_AVX2 void floor_rows(const FloorJob& j, int y0, int y1) {
+    const PixelFrames& f = *j.f;
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f),
+                 half = _mm256_set1_ps(0.5f);
+    const __m256 w = _mm256_set1_ps(float(j.width)), h = _mm256_set1_ps(float(j.height));
+    const __m256 radius = _mm256_set1_ps(j.radius), bias = _mm256_set1_ps(j.bias_eye);
+    const __m256 p00 = _mm256_set1_ps(j.p00), p11 = _mm256_set1_ps(j.p11);
+    const __m256i stride = _mm256_set1_epi32(int(j.stride));
+    const __m256 samples = _mm256_set1_ps(float(j.samples));
+    for (int y = y0; y < y1; ++y) {
+        const size_t row = size_t(y) * j.stride;
+        for (int x = 0; x < j.width; x += 8 * G) {
+            Group g[G];
+            for (int k = 0; k < G; ++k) {
+                const size_t at =
+                    row + size_t(x + 8 * k); // past the width: padding, never read back
+                g[k] = {_mm256_loadu_ps(&f.px[at]),
+                        _mm256_loadu_ps(&f.py[at]),
+                        _mm256_loadu_ps(&f.pz[at]),
+                        _mm256_loadu_ps(&f.nx[at]),
+                        _mm256_loadu_ps(&f.ny[at]),
+                        _mm256_loadu_ps(&f.nz[at]),
+                        _mm256_loadu_ps(&f.tx[at]),
+                        _mm256_loadu_ps(&f.ty[at]),
+                        _mm256_loadu_ps(&f.tz[at]),
+                        _mm256_loadu_ps(&f.bx[at]),
+                        _mm256_loadu_ps(&f.by[at]),
+                        _mm256_loadu_ps(&f.bz[at]),
+                        _mm256_cmp_ps(_mm256_loadu_ps(&f.foreground[at]), zero, _CMP_GT_OQ),
+                        zero};
+            }
+            for (int i = 0; i < j.samples; ++i) {
+                const __m256 kx = _mm256_set1_ps(j.kx[size_t(i)]),
+                             ky = _mm256_set1_ps(j.ky[size_t(i)]),
+                             kz = _mm256_set1_ps(j.kz[size_t(i)]);
+                __m256 sz[G], tex_x[G], tex_y[G], valid[G], inv_w[G];
+                for (int k = 0; k < G; ++k) { // step 2 and 3: sample, texel, occluder
+                    const Group& q = g[k];
+                    const __m256 dx = _mm256_add_ps(
+                        _mm256_add_ps(_mm256_mul_ps(q.tx, kx), _mm256_mul_ps(q.bx, ky)),
+                        _mm256_mul_ps(q.nx, kz));
+                    const __m256 dy = _mm256_add_ps(
+                        _mm256_add_ps(_mm256_mul_ps(q.ty, kx), _mm256_mul_ps(q.by, ky)),
+                        _mm256_mul_ps(q.ny, kz));
+                    const __m256 dz = _mm256_add_ps(
+                        _mm256_add_ps(_mm256_mul_ps(q.tz, kx), _mm256_mul_ps(q.bz, ky)),
+                        _mm256_mul_ps(q.nz, kz));
+                    const __m256 sx = _mm256_add_ps(q.px, _mm256_mul_ps(dx, radius));
+                    const __m256 sy = _mm256_add_ps(q.py, _mm256_mul_ps(dy, radius));
+                    sz[k] = _mm256_add_ps(q.pz, _mm256_mul_ps(dz, radius));
+                    const __m256 clip_w = _mm256_sub_ps(zero, sz[k]);
+                    __m256 v = _mm256_and_ps(q.fg, _mm256_cmp_ps(clip_w, zero, _CMP_GT_OQ));
+                    const __m256 inv = _mm256_div_ps(one, clip_w);
+                    const __m256 ndc_x = _mm256_mul_ps(_mm256_mul_ps(p00, sx), inv);
+                    const __m256 ndc_y = _mm256_mul_ps(_mm256_mul_ps(p11, sy), inv);
+                    tex_x[k] = _mm256_floor_ps(
+                        _mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(ndc_x, half), half), w));
+                    tex_y[k] = _mm256_floor_ps(
+                        _mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(ndc_y, half), half), h));
+                    v = _mm256_and_ps(
+                        v, _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(tex_x[k], zero, _CMP_GE_OQ),
+                                                       _mm256_cmp_ps(tex_x[k], w, _CMP_LT_OQ)),
+                                         _mm256_and_ps(_mm256_cmp_ps(tex_y[k], zero, _CMP_GE_OQ),
+                                                       _mm256_cmp_ps(tex_y[k], h, _CMP_LT_OQ))));
+                    valid[k] = v;
+                    const __m256i idx = _mm256_add_epi32(
+                        _mm256_mullo_epi32(_mm256_cvttps_epi32(_mm256_and_ps(v, tex_y[k])), stride),
+                        _mm256_cvttps_epi32(_mm256_and_ps(v, tex_x[k])));
+                    inv_w[k] = fetch<kFetch>(j.eye_inv_w, idx, v);
+                }
+                for (int k = 0; k < G; ++k) { // steps 4 and 5: depth test, falloff
+                    Group& q = g[k];
+                    if constexpr (kWork == Work::fetch_only) {
+                        const __m256 occluded = _mm256_and_ps(
+                            valid[k], _mm256_cmp_ps(_mm256_sub_ps(zero, inv_w[k]),
+                                                    _mm256_add_ps(sz[k], bias), _CMP_GE_OQ));
+                        q.occ = _mm256_add_ps(q.occ, _mm256_and_ps(occluded, one));
+                    } else {
+                        const __m256 ox =
+                            _mm256_sub_ps(_mm256_mul_ps(_mm256_add_ps(tex_x[k], half),
+                                                        _mm256_set1_ps(j.two_over_width)),
+                                          one);
+                        const __m256 oy =
+                            _mm256_sub_ps(_mm256_mul_ps(_mm256_add_ps(tex_y[k], half),
+                                                        _mm256_set1_ps(j.two_over_height)),
+                                          one);
+                        const __m256 oxe =
+                            _mm256_mul_ps(_mm256_mul_ps(ox, _mm256_set1_ps(j.inv_p00)), inv_w[k]);
+                        const __m256 oye =
+                            _mm256_mul_ps(_mm256_mul_ps(oy, _mm256_set1_ps(j.inv_p11)), inv_w[k]);
+                        const __m256 oze = _mm256_sub_ps(zero, inv_w[k]);
+                        const __m256 ddx = _mm256_sub_ps(oxe, q.px), ddy = _mm256_sub_ps(oye, q.py),
+                                     ddz = _mm256_sub_ps(oze, q.pz);
+                        __m256 occluded =
+                            _mm256_cmp_ps(oze, _mm256_add_ps(sz[k], bias), _CMP_GE_OQ);
+                        const __m256 dn = _mm256_add_ps(
+                            _mm256_add_ps(_mm256_mul_ps(ddx, q.nx), _mm256_mul_ps(ddy, q.ny)),
+                            _mm256_mul_ps(ddz, q.nz));
+                        occluded = _mm256_and_ps(
+                            _mm256_and_ps(occluded, _mm256_cmp_ps(dn, bias, _CMP_GT_OQ)), valid[k]);
+                        const __m256 dist = _mm256_sqrt_ps(_mm256_add_ps(
+                            _mm256_add_ps(_mm256_mul_ps(ddx, ddx), _mm256_mul_ps(ddy, ddy)),
+                            _mm256_mul_ps(ddz, ddz)));
+                        const __m256 t = _mm256_mul_ps(dist, _mm256_set1_ps(j.inv_radius));
+                        const __m256 weight =
+                            _mm256_and_ps(_mm256_cmp_ps(t, one, _CMP_LT_OQ), _mm256_sub_ps(one, t));
+                        q.occ = _mm256_add_ps(q.occ, _mm256_and_ps(occluded, weight));
+                    }
+                }
+            }
+            for (int k = 0; k < G && x + 8 * k < j.width; ++k) {
+                const __m256 ao = _mm256_sub_ps(one, _mm256_div_ps(g[k].occ, samples));
+                _mm256_storeu_ps(j.out + row + size_t(x + 8 * k),
+                                 _mm256_blendv_ps(one, ao, g[k].fg));
+            }
+        }
+    }
+}
+
+using RowsFn = void (*)(const FloorJob&, int, int);
+
+struct Kernel {
+    const char* name;
+    RowsFn rows;    // nullptr: the library's compute_ao
+    bool same_bits; // must equal the library's raw AO
+};
+
+const Kernel kKernels[] = {
+    {"library seed kernel (avx2)", nullptr, true},
+    {"full, 8 groups, gather", floor_rows<8, Fetch::gather, Work::full>, true},
+    {"full, 4 groups, gather", floor_rows<4, Fetch::gather, Work::full>, true},
+    {"full, 1 group, gather", floor_rows<1, Fetch::gather, Work::full>, true},
+    {"full, 8 groups, scalar loads", floor_rows<8, Fetch::scalar_loads, Work::full>, true},
+    {"fetch, 8 groups, gather", floor_rows<8, Fetch::gather, Work::fetch_only>, false},
+    {"fetch, 8 groups, scalar loads", floor_rows<8, Fetch::scalar_loads, Work::fetch_only>, false},
+};
+constexpr int kKernelCount = int(sizeof kKernels / sizeof kKernels[0]);
+
+bool same_bits(const FloatPlane& a, const FloatPlane& b) {
+    for (int y = 0; y < a.height(); ++y)
+        if (std::memcmp(a.row(y), b.row(y), size_t(a.width()) * sizeof(float)) != 0) return false;
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const int repeats = argc > 1 ? std::max(3, std::atoi(argv[1])) : 7;
+    const int samples = argc > 2 ? std::max(1, std::atoi(argv[2])) : 16;
+    const float radius_fraction = argc > 3 ? float(std::atof(argv[3])) : 0.05f;
+    const std::string mesh = argc > 4 ? argv[4] : "sponza";
+    if (!__builtin_cpu_supports("avx2")) {
+        std::printf("seed_floor_bench: the floor kernels need AVX2, which this CPU lacks\n");
+        return 0;
+    }
+    Scene scene = load_scene(bench::shared_meshes() / (mesh + ".view"));
+    SsaoParams p;
+    p.sampling.samples = samples;
+    p.occlusion.bias = 0.025f;
+    p.occlusion.falloff_power = 1;
+    p.blur.mode = BlurMode::none;
+    // The same world radius at both sizes: R = fraction x the bounding-box diagonal (default_radius
+    // is 3 % of it).
+    p.occlusion.radius = default_radius(scene.mesh) / 0.03f * radius_fraction;
+    const std::vector<glm::vec3> kernel =
+        make_sample_kernel(samples, p.sampling.hemisphere, p.sampling.seed);
+    const std::vector<glm::vec3> noise =
+        make_noise_texture(p.sampling.noise_size, p.sampling.hemisphere, p.sampling.seed);
+
+    std::printf("seed kernel against its floor: %s, %d samples, radius %.5f (%.3g x diagonal), "
+                "bias %.3g, falloff 1, 2 threads, median of %d frames, kernels alternating frame "
+                "by frame\n\n",
+                mesh.c_str(), samples, double(p.occlusion.radius), double(radius_fraction),
+                double(p.occlusion.bias), repeats);
+    std::printf("| size | kernel | ms | ns per pixel-sample | / full 8 groups gather | same bits "
+                "as the library |\n|---|---|---:|---:|---:|---|\n");
+    std::vector<std::vector<double>> ns_per(2);
+    int status = 0;
+    const std::pair<int, int> sizes[] = {{1920, 1080}, {3840, 2160}};
+    for (int s = 0; s < 2; ++s) {
+        const auto [W, H] = sizes[s];
+        scene.camera.width = W;
+        scene.camera.height = H;
+        RasterParams rp;
+        rp.width = W;
+        rp.height = H;
+        rp.threads = 2;
+        const glm::mat4 P = projection_matrix(scene.camera);
+        const GBuffer g = rasterize(scene.mesh, view_matrix(scene.camera), P, rp);
+        const Projection proj = make_projection(P);
+        ViewSpace view;
+        prepare_view_space(g, proj, 2, view);
+        const PixelFrames frames = make_frames(g, proj, view, noise, p.sampling.noise_size);
+        FloorJob j;
+        j.width = W;
+        j.height = H;
+        j.samples = samples;
+        j.stride = g.depth.stride();
+        j.eye_inv_w = view.eye_inv_w.data();
+        j.f = &frames;
+        for (const glm::vec3& v : kernel)
+            j.kx.push_back(v.x), j.ky.push_back(v.y), j.kz.push_back(v.z);
+        j.p00 = proj.p00, j.p11 = proj.p11, j.inv_p00 = proj.inv_p00, j.inv_p11 = proj.inv_p11;
+        j.two_over_width = 2.0f / float(W), j.two_over_height = 2.0f / float(H);
+        j.radius = p.occlusion.radius, j.inv_radius = 1.0f / p.occlusion.radius;
+        j.bias_eye = p.occlusion.bias * p.occlusion.radius;
+
+        std::vector<FloatPlane> out(kKernelCount);
+        SsaoWorkspace ws;
+        std::vector<std::vector<double>> t(kKernelCount);
+        for (int r = -1; r < repeats; ++r)
+            for (int k = 0; k < kKernelCount; ++k) {
+                const double a = bench::now_ms();
+                if (!kKernels[k].rows) {
+                    compute_ao(g, proj, p, SimdPath::avx2, 2, out[size_t(k)], ws);
+                } else {
+                    out[size_t(k)].resize(W, H);
+                    j.out = out[size_t(k)].data();
+                    const RowsFn rows = kKernels[k].rows;
+                    parallel_chunks(2, H, 4, [&](int y0, int y1) { rows(j, y0, y1); });
+                }
+                const double ms = bench::now_ms() - a;
+                if (r >= 0) t[size_t(k)].push_back(ms);
+            }
+        const double px_samples = double(W) * double(H) * double(samples);
+        const double floor_ms = bench::median(t[1]);
+        for (int k = 0; k < kKernelCount; ++k) {
+            const double ms = bench::median(t[size_t(k)]);
+            const bool same = same_bits(out[size_t(k)], out[0]);
+            if (kKernels[k].same_bits && !same) status = 1;
+            ns_per[size_t(s)].push_back(ms * 1e6 / px_samples);
+            std::printf("| %dx%d | %s | %.2f | %.3f | %.2fx | %s |\n", W, H, kKernels[k].name, ms,
+                        ms * 1e6 / px_samples, ms / floor_ms,
+                        kKernels[k].same_bits ? (same ? "yes" : "NO") : "(not the same work)");
+        }
+        std::fflush(stdout);
+    }
+    std::printf("\n4K against 1080p, ns per pixel-sample (same world radius):\n\n| kernel | 1080p "
+                "| 2160p | 2160p / 1080p |\n|---|---:|---:|---:|\n");
+    for (int k = 0; k < kKernelCount; ++k)
+        std::printf("| %s | %.3f | %.3f | %.2fx |\n", kKernels[k].name, ns_per[0][size_t(k)],
+                    ns_per[1][size_t(k)], ns_per[1][size_t(k)] / ns_per[0][size_t(k)]);
+    if (status) std::printf("\nFAILED: a full floor kernel did not give the library's bits\n");
+    return status;
+}
+
+#else
+
+int main() {
+    std::printf("seed_floor_bench: the floor kernels are written for x86-64 AVX2\n");
+    return 0;
+}
+
+#endif

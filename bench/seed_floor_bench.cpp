@@ -11,7 +11,7 @@
 // Each comes with G pixel groups of 8 interleaved per sample (independent dependency chains for
 // the out-of-order core) and with the fetch as a hardware gather or as eight scalar loads.
 // Usage: seed_floor_bench [repeats=7] [samples=16] [radius as a fraction of the diagonal=0.05]
-//        [mesh=sponza]
+//        [mesh=sponza] [sizes=both|1080|2160]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -275,6 +275,7 @@ int main(int argc, char** argv) {
     const int samples = argc > 2 ? std::max(1, std::atoi(argv[2])) : 16;
     const float radius_fraction = argc > 3 ? float(std::atof(argv[3])) : 0.05f;
     const std::string mesh = argc > 4 ? argv[4] : "sponza";
+    const std::string which = argc > 5 ? argv[5] : "both";
     if (!__builtin_cpu_supports("avx2")) {
         std::printf("seed_floor_bench: the floor kernels need AVX2, which this CPU lacks\n");
         return 0;
@@ -298,13 +299,15 @@ int main(int argc, char** argv) {
                 "by frame\n\n",
                 mesh.c_str(), samples, double(p.occlusion.radius), double(radius_fraction),
                 double(p.occlusion.bias), repeats);
-    std::printf("| size | kernel | ms | ns per pixel-sample | / full 8 groups gather | same bits "
-                "as the library |\n|---|---|---:|---:|---:|---|\n");
+    std::printf(
+        "| size | kernel | ms | ns per pixel-sample | / floor (fastest full kernel) | same bits "
+        "as the library |\n|---|---|---:|---:|---:|---|\n");
     std::vector<std::vector<double>> ns_per(2);
     int status = 0;
     const std::pair<int, int> sizes[] = {{1920, 1080}, {3840, 2160}};
     for (int s = 0; s < 2; ++s) {
         const auto [W, H] = sizes[s];
+        if (which != "both" && which != std::to_string(H)) continue;
         scene.camera.width = W;
         scene.camera.height = H;
         RasterParams rp;
@@ -349,7 +352,11 @@ int main(int argc, char** argv) {
                 if (r >= 0) t[size_t(k)].push_back(ms);
             }
         const double px_samples = double(W) * double(H) * double(samples);
-        const double floor_ms = bench::median(t[1]);
+        // The floor: the fastest kernel that does all of the work.
+        double floor_ms = 0;
+        for (int k = 1; k < kKernelCount; ++k)
+            if (kKernels[k].same_bits && (floor_ms == 0 || bench::median(t[size_t(k)]) < floor_ms))
+                floor_ms = bench::median(t[size_t(k)]);
         for (int k = 0; k < kKernelCount; ++k) {
             const double ms = bench::median(t[size_t(k)]);
             const bool same = same_bits(out[size_t(k)], out[0]);
@@ -361,9 +368,11 @@ int main(int argc, char** argv) {
         }
         std::fflush(stdout);
     }
-    std::printf("\n4K against 1080p, ns per pixel-sample (same world radius):\n\n| kernel | 1080p "
-                "| 2160p | 2160p / 1080p |\n|---|---:|---:|---:|\n");
-    for (int k = 0; k < kKernelCount; ++k)
+    if (which == "both") {
+        std::printf("\n4K against 1080p, ns per pixel-sample (same world radius):\n\n| kernel | "
+                    "1080p | 2160p | 2160p / 1080p |\n|---|---:|---:|---:|\n");
+    }
+    for (int k = 0; which == "both" && k < kKernelCount; ++k)
         std::printf("| %s | %.3f | %.3f | %.2fx |\n", kKernels[k].name, ns_per[0][size_t(k)],
                     ns_per[1][size_t(k)], ns_per[1][size_t(k)] / ns_per[0][size_t(k)]);
     if (status) std::printf("\nFAILED: a full floor kernel did not give the library's bits\n");

@@ -152,13 +152,12 @@ inline void score_sample(const SeedJob& j, PixelGroup& g, const SampleProbe& q) 
     M occluded = L::ge(o.z, L::add(q.sample_depth, L::set1(j.bias_eye)));
     if (j.hemisphere) occluded = L::mand(occluded, L::gt(dot3(d, g.n), L::set1(j.bias_eye)));
     occluded = L::mand(q.valid, occluded);
-    if (!L::any(occluded)) return; // adding 0 to every lane: skip the square root
     const F distance = L::sqrt(dot3(d, d));
     const F weight = occlusion_falloff(j, distance);
     g.occlusion = L::add(g.occlusion, L::select(occluded, weight, L::zero()));
 }
 
-constexpr int kGroups = 4; // interleaved pixel groups per step
+constexpr int kGroups = 8; // interleaved pixel groups per step
 
 void seed_rows(const SeedJob& j, int y0, int y1) {
     const F one = L::set1(1.0f);

@@ -117,8 +117,16 @@ struct Lanes {
     static I imul(I a, I b) { return _mm256_mullo_epi32(a, b); }
     template <int n> static I isrl(I a) { return _mm256_srli_epi32(a, n); }
     static F from_int(I a) { return _mm256_cvtepi32_ps(a); }
+    // Eight scalar loads, then the fallback blended in, as the SSE4.1 twin (same contract: every
+    // lane loads). vgatherdps is microcoded on AMD's Zen cores and serialises the loads of the
+    // gathers in flight; separate loads overlap their misses (bench/seed_floor_bench: 0.79-0.90x
+    // the time of the gather instruction on an AMD EPYC VM).
     static F gather(const float* base, I idx, M m, F fallback) {
-        return _mm256_mask_i32gather_ps(fallback, base, idx, m, 4);
+        alignas(32) uint32_t i[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(i), idx);
+        const F v = _mm256_setr_ps(base[i[0]], base[i[1]], base[i[2]], base[i[3]], base[i[4]],
+                                   base[i[5]], base[i[6]], base[i[7]]);
+        return _mm256_blendv_ps(fallback, v, m);
     }
     // As the SSE4.1 twin: eight 128-bit loads (lane i and i + 4 share a register), then a 4x4
     // transpose in each half. Cheaper than three gathers on AMD's gather microcode.

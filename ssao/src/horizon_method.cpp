@@ -1,6 +1,7 @@
 // The horizon method's set-up: each pixel's surface as a screen-space plane of inverse eye distance
 // (the plane fetch of the steps, the centre's normal), then rows of raw AO in parallel.
 #include <algorithm>
+#include <vector>
 
 #include "methods.h"
 #include "ssao/core/parallel.h"
@@ -63,15 +64,45 @@ void build_level(FloatPlane& surface, int W, int H, int level, int threads) {
     });
 }
 
+// The coarse levels any step of this frame can reach: level l serves steps at offset / lod_pixels
+// >= 2^(l-1), and every step lies within its pixel's projected radius, (R h) / distance, largest at
+// the nearest pixel. The kernels' own expressions, rounded the same way: the bound is exact, and
+// the levels left out are ones no lane would have chosen (the same bits as building them all).
+int levels_reached(const FloatPlane& eye_distance, float radius_times_half_height,
+                   float inv_lod_pixels, int threads) {
+    const int H = eye_distance.height(), W = eye_distance.width();
+    std::vector<float> nearest((size_t(H) + kRowGrain - 1) / kRowGrain, 0.0f);
+    parallel_chunks(threads, H, kRowGrain, [&](int y0, int y1) {
+        float m = eye_distance.row(y0)[0];
+        for (int y = y0; y < y1; ++y) // background pixels are farther than any surface
+            for (const float* d = eye_distance.row(y); d != eye_distance.row(y) + W; ++d)
+                m = std::min(m, *d);
+        nearest[size_t(y0 / kRowGrain)] = m;
+    });
+    if (nearest.empty()) return 0;
+    const float min_distance = *std::min_element(nearest.begin(), nearest.end());
+    const float max_ratio = radius_times_half_height / min_distance * inv_lod_pixels;
+    int levels = 0;
+    float threshold = 1.0f;
+    while (levels < HorizonJob::kMaxLod && max_ratio >= threshold) ++levels, threshold *= 2.0f;
+    return levels;
+}
+
 void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& ws) {
     const GBuffer& g = in.gbuffer;
     const Projection& proj = in.projection;
     const int W = g.width(), H = g.height();
     const bool coarse = in.params.horizon.lod_pixels > 0.0f;
-    const int levels = coarse ? HorizonJob::kMaxLod : 0;
+    const float half_height_p11 = float(H) * proj.p11 * 0.5f;
+    const float inv_lod_pixels = coarse ? 1.0f / in.params.horizon.lod_pixels : 0.0f;
+    const int levels =
+        coarse ? levels_reached(in.view.eye_inv_w, in.params.occlusion.radius * half_height_p11,
+                                inv_lod_pixels, in.threads)
+               : 0;
     const int Hp = padded_rows(H);
     FloatPlane& surface = ws.horizon.surface;
-    surface.resize(4 * W, coarse ? 2 * Hp - (Hp >> levels) : H); // the rows up to level levels + 1
+    surface.resize(4 * W,
+                   levels > 0 ? 2 * Hp - (Hp >> levels) : H); // the rows up to level `levels`
     inverse_eye_distance_plane(g, proj, in.threads, ws.horizon.rd);
     for_each_slope_row(ws.horizon.rd, in.threads, [&](int y, const float* dx, const float* dy) {
         const float* rd = ws.horizon.rd.row(y);
@@ -83,7 +114,7 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
             texel[3] = 0.0f;
         }
     });
-    for (int y = H; y < surface.height() && coarse; ++y) // level 0's padding rows: background
+    for (int y = H; y < surface.height(); ++y) // level 0's padding rows: background
         std::fill(surface.row(y), surface.row(y) + 4 * size_t(W), 0.0f);
     for (int level = 1; level <= levels; ++level) build_level(surface, W, H, level, in.threads);
 
@@ -107,7 +138,7 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     j.inv_p00 = proj.inv_p00;
     j.inv_p11 = proj.inv_p11;
     j.half_width_p00 = float(W) * proj.p00 * 0.5f;
-    j.half_height_p11 = float(H) * proj.p11 * 0.5f;
+    j.half_height_p11 = half_height_p11;
     j.two_over_width = 2.0f / float(W);
     j.two_over_height = 2.0f / float(H);
     j.radius = op.radius;
@@ -116,7 +147,7 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     j.thickness_eye = hp.thickness * op.radius;
     j.falloff_power = op.falloff_power;
     j.lod_levels = levels;
-    j.inv_lod_pixels = coarse ? 1.0f / hp.lod_pixels : 0.0f;
+    j.inv_lod_pixels = inv_lod_pixels;
     for (int l = 0; l <= HorizonJob::kMaxLod; ++l)
         j.lod_base_row[l] = float(2 * Hp - ((2 * Hp) >> l));
     const HorizonRowsFn rows = in.path.horizon_rows;

@@ -19,7 +19,8 @@ endif()
 # what ssao/glsl holds, and the binaries need no path to the source tree.
 set(SSAO_GLSL_DIR ${PROJECT_SOURCE_DIR}/ssao/glsl)
 set(SSAO_GLSL_FILES gbuffer.vert gbuffer_flat.geom gbuffer.frag fullscreen.vert ssao.frag
-                     horizon_surface.frag horizon.frag blur.frag)
+                     horizon_surface.frag horizon_pyramid.frag horizon.frag blur.frag
+                     blur_plane.frag)
 list(TRANSFORM SSAO_GLSL_FILES PREPEND ${SSAO_GLSL_DIR}/ OUTPUT_VARIABLE SSAO_GLSL_PATHS)
 set(SSAO_GLSL_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 add_custom_command(

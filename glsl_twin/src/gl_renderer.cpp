@@ -15,14 +15,20 @@ namespace ssao::glsl {
 
 namespace {
 
-// validate(), and what the shaders do not cover: the plane-aware blur has no GLSL pass, the
-// horizon shader no surface pyramid.
 void validate_for_twin(const SsaoParams& params) {
     validate(params);
-    if (params.blur.mode == BlurMode::plane)
-        throw Error("GLSL twin: blur 'plane' has no shader (use none, box or depth)");
-    if (params.method == AoMethod::horizon && params.horizon.lod_pixels > 0.0f)
-        throw Error("GLSL twin: horizon_lod_pixels has no shader (use 0, full resolution)");
+}
+
+// The horizon method's surface pyramid as run_horizon_method lays it out in one texture: level 0
+// in rows 0 .. H - 1, the height padded to a multiple of 2^kMaxLod rows, level l (texels of 2^l
+// pixels) from row 2 H' - 2 H' / 2^l.
+constexpr int kMaxLod = 5;
+int padded_rows(int h) {
+    const int block = 1 << kMaxLod;
+    return (h + block - 1) / block * block;
+}
+int level_base_row(int h, int level) {
+    return 2 * padded_rows(h) - ((2 * padded_rows(h)) >> level);
 }
 
 double now_ms() {
@@ -33,8 +39,8 @@ double now_ms() {
 // The render targets of one image size.
 struct Targets {
     int width = 0, height = 0;
-    Texture depth, normal, prim_id, surface, ao_raw, ao_tmp, ao;
-    Framebuffer gbuffer, surface_fb, ao_raw_fb, ao_tmp_fb, ao_fb;
+    Texture depth, normal, prim_id, surface, pyramid, ao_raw, ao_tmp, ao;
+    Framebuffer gbuffer, surface_fb, pyramid_fb, ao_raw_fb, ao_tmp_fb, ao_fb;
 };
 
 // What the SSAO and blur passes read and write, whoever produced their input.
@@ -78,7 +84,8 @@ void read_plane(GLuint framebuffer, GLenum attachment, GLenum format, GLenum typ
 
 struct GlRenderer::State {
     int max_size = 0;
-    Program gbuffer_smooth, gbuffer_flat, horizon_surface, horizon, blur;
+    Program gbuffer_smooth, gbuffer_flat, horizon_surface, horizon_pyramid, horizon, blur,
+        blur_plane;
     std::map<int, Program> ssao; // by sample count: SSAO_SAMPLES sizes the kernel block
     VertexArray mesh_vao, empty_vao;
     Buffer positions, normals, indices;
@@ -107,12 +114,18 @@ struct GlRenderer::State {
         t.depth = make_texture(GL_DEPTH_COMPONENT32F, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
         t.normal = make_texture(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, nullptr);
         t.prim_id = make_texture(GL_R32UI, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
-        t.surface = make_texture(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, nullptr);
+        // The surface texture holds the pyramid's rows above level 0; the pyramid target one
+        // level at a time (level 1 is the largest).
+        t.surface =
+            make_texture(GL_RGBA32F, w, level_base_row(h, kMaxLod + 1), GL_RGBA, GL_FLOAT, nullptr);
+        t.pyramid =
+            make_texture(GL_RGBA32F, (w + 1) / 2, padded_rows(h) / 2, GL_RGBA, GL_FLOAT, nullptr);
         t.ao_raw = make_texture(GL_R32F, w, h, GL_RED, GL_FLOAT, nullptr);
         t.ao_tmp = make_texture(GL_R32F, w, h, GL_RED, GL_FLOAT, nullptr);
         t.ao = make_texture(GL_R32F, w, h, GL_RED, GL_FLOAT, nullptr);
         t.gbuffer = make_framebuffer({t.normal.get(), t.prim_id.get()}, t.depth.get(), "G-buffer");
         t.surface_fb = make_framebuffer({t.surface.get()}, 0, "horizon surface");
+        t.pyramid_fb = make_framebuffer({t.pyramid.get()}, 0, "surface pyramid level");
         t.ao_raw_fb = make_framebuffer({t.ao_raw.get()}, 0, "raw AO");
         t.ao_tmp_fb = make_framebuffer({t.ao_tmp.get()}, 0, "blur temporary");
         t.ao_fb = make_framebuffer({t.ao.get()}, 0, "blurred AO");
@@ -121,7 +134,8 @@ struct GlRenderer::State {
     }
 
     void check_size(int w, int h) const {
-        if (w < 1 || h < 1 || w > max_size || h > max_size)
+        if (w < 1 || h < 1 || w > max_size || h > max_size ||
+            level_base_row(h, kMaxLod + 1) > max_size)
             throw Error("GLSL twin: image size " + std::to_string(w) + "x" + std::to_string(h) +
                         " outside 1.." + std::to_string(max_size) + " per side (this GL's limit)");
     }
@@ -205,15 +219,51 @@ struct GlRenderer::State {
         check_gl("SSAO pass");
     }
 
-    // The horizon method: the surface pre-pass into t.surface, then the AO pass reading it. The
-    // uniforms are run_horizon_method's HorizonJob fields, derived in float on the host as there.
-    void horizon_passes(const PassIo& in, const Projection& p, const SsaoParams& params) {
+    // Each pixel's screen-space plane (rd, slope_x, slope_y) into t.surface's first H rows; with
+    // `clear`, every other row of it (the pyramid's padding) is background first.
+    void surface_pass(const PassIo& in, const Projection& p, bool clear) {
         const GLuint surface = horizon_surface.get();
         set_uniform(surface, "u_inv_p32", p.inv_p32);
         set_uniform(surface, "u_p22_over_p32", p.p22_over_p32);
+        if (clear) {
+            const GLfloat zero[4] = {0, 0, 0, 0};
+            glBindFramebuffer(GL_FRAMEBUFFER, t.surface_fb.get());
+            glClearBufferfv(GL_COLOR, 0, zero);
+        }
         bind_texture(0, in.depth);
         fullscreen(surface, t.surface_fb.get(), in.width, in.height);
         check_gl("horizon surface pass");
+    }
+
+    // Levels 1 .. kMaxLod of the pyramid, each rendered into t.pyramid from the level below and
+    // copied into its rows of t.surface. All levels: a level no step reaches is never read, so
+    // the result is that of run_horizon_method, which builds only the levels reached.
+    void pyramid_passes(const PassIo& in) {
+        const GLuint program = horizon_pyramid.get();
+        for (int level = 1; level <= kMaxLod; ++level) {
+            const int child = level - 1;
+            set_uniform(program, "u_child_base", level_base_row(in.height, child));
+            glProgramUniform2i(program, glGetUniformLocation(program, "u_child_size"),
+                               (in.width + (1 << child) - 1) >> child,
+                               (in.height + (1 << child) - 1) >> child);
+            set_uniform(program, "u_half_child", float(1 << child) * 0.5f);
+            const int w = (in.width + (1 << level) - 1) >> level;
+            const int h = padded_rows(in.height) >> level;
+            bind_texture(0, t.surface.get());
+            fullscreen(program, t.pyramid_fb.get(), w, h);
+            glCopyImageSubData(t.pyramid.get(), GL_TEXTURE_2D, 0, 0, 0, 0, t.surface.get(),
+                               GL_TEXTURE_2D, 0, 0, level_base_row(in.height, level), 0, w, h, 1);
+        }
+        check_gl("surface pyramid passes");
+    }
+
+    // The horizon method: the surface pre-pass into t.surface (and its pyramid with coarse
+    // fetches), then the AO pass reading it. The uniforms are run_horizon_method's HorizonJob
+    // fields, derived in float on the host as there.
+    void horizon_passes(const PassIo& in, const Projection& p, const SsaoParams& params) {
+        const bool coarse = params.horizon.lod_pixels > 0.0f;
+        surface_pass(in, p, coarse);
+        if (coarse) pyramid_passes(in);
 
         const GLuint program = horizon.get();
         const OcclusionParams& op = params.occlusion;
@@ -237,6 +287,13 @@ struct GlRenderer::State {
         set_uniform(program, "u_inv_steps", 1.0f / float(hp.steps));
         set_uniform(program, "u_quadratic_spacing", hp.spacing_power == 2 ? 1 : 0);
         set_uniform(program, "u_seed", uint32_t(hp.seed) ^ uint32_t(hp.seed >> 32));
+        glProgramUniform2i(program, glGetUniformLocation(program, "u_size"), in.width, in.height);
+        set_uniform(program, "u_lod_levels", coarse ? kMaxLod : 0);
+        set_uniform(program, "u_inv_lod_pixels", coarse ? 1.0f / hp.lod_pixels : 0.0f);
+        float base_rows[kMaxLod + 1];
+        for (int l = 0; l <= kMaxLod; ++l) base_rows[l] = float(level_base_row(in.height, l));
+        glProgramUniform1fv(program, glGetUniformLocation(program, "u_lod_base_row"), kMaxLod + 1,
+                            base_rows);
         bind_texture(0, in.depth);
         bind_texture(1, t.surface.get());
         fullscreen(program, t.ao_raw_fb.get(), in.width, in.height);
@@ -259,10 +316,23 @@ struct GlRenderer::State {
     // Horizontal then vertical, from `ao_in` into t.ao (through t.ao_tmp).
     void blur_passes(GLuint ao_in, const PassIo& in, const Projection& p,
                      const SsaoParams& params) {
-        const GLuint program = blur.get();
         // The footprint of blur_ao: even sizes take one more tap on the negative side.
         const int size = blur_footprint(params);
         const int lo = -(size / 2), hi = lo + size - 1;
+        if (params.blur.mode == BlurMode::plane) { // one pass, on the planes of the surface pass
+            surface_pass(in, p, false);
+            const GLuint plane = blur_plane.get();
+            set_uniform(plane, "u_lo", lo);
+            set_uniform(plane, "u_hi", hi);
+            set_uniform(plane, "u_tolerance", params.blur.plane_tolerance);
+            glProgramUniform2i(plane, glGetUniformLocation(plane, "u_size"), in.width, in.height);
+            bind_texture(0, ao_in);
+            bind_texture(1, t.surface.get());
+            fullscreen(plane, t.ao_fb.get(), in.width, in.height);
+            check_gl("plane blur pass");
+            return;
+        }
+        const GLuint program = blur.get();
         set_uniform(program, "u_lo", lo);
         set_uniform(program, "u_hi", hi);
         set_uniform(program, "u_depth_aware", params.blur.mode == BlurMode::depth ? 1 : 0);
@@ -353,8 +423,14 @@ GlRenderer::GlRenderer(const GlContext& context) : s_(std::make_unique<State>())
     s_->horizon_surface = build_program(
         {{GL_VERTEX_SHADER, shaders::fullscreen_vert, "fullscreen.vert"},
          {GL_FRAGMENT_SHADER, shaders::horizon_surface_frag, "horizon_surface.frag"}});
+    s_->horizon_pyramid = build_program(
+        {{GL_VERTEX_SHADER, shaders::fullscreen_vert, "fullscreen.vert"},
+         {GL_FRAGMENT_SHADER, shaders::horizon_pyramid_frag, "horizon_pyramid.frag"}});
     s_->horizon = build_program({{GL_VERTEX_SHADER, shaders::fullscreen_vert, "fullscreen.vert"},
                                  {GL_FRAGMENT_SHADER, shaders::horizon_frag, "horizon.frag"}});
+    s_->blur_plane =
+        build_program({{GL_VERTEX_SHADER, shaders::fullscreen_vert, "fullscreen.vert"},
+                       {GL_FRAGMENT_SHADER, shaders::blur_plane_frag, "blur_plane.frag"}});
     s_->blur = build_program({{GL_VERTEX_SHADER, shaders::fullscreen_vert, "fullscreen.vert"},
                               {GL_FRAGMENT_SHADER, shaders::blur_frag, "blur.frag"}});
     GLuint vao[2] = {0, 0};

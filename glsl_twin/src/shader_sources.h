@@ -8,6 +8,8 @@ extern const char* const gbuffer_frag;
 extern const char* const fullscreen_vert;
 extern const char* const ssao_frag;
 extern const char* const horizon_surface_frag;
+extern const char* const horizon_pyramid_frag;
 extern const char* const horizon_frag;
 extern const char* const blur_frag;
+extern const char* const blur_plane_frag;
 } // namespace ssao::glsl::shaders

@@ -112,8 +112,18 @@ TEST_CASE("glsl: horizon shaders on our G-buffer are bit-identical to compute_ao
         {"1 slice x 64 steps, falloff 2", horizon(1, 64, 1, 2, 1.0f, 0.02f, BlurMode::depth, 3)},
         {"huge radius (steps off screen)", horizon(3, 6, 2, 2, 40.0f, 0.02f, BlurMode::box)},
         {"2x12, thickness R / 4", horizon(2, 12, 2, 1, 1.0f, 0.02f, BlurMode::box, 3)},
+        {"3x16, plane blur, coarse from 16 px (the accurate preset)",
+         horizon(3, 16, 2, 1, 1.0f, 0.02f, BlurMode::plane)},
+        {"2x8, coarse from 1 px (every level), huge radius",
+         horizon(2, 8, 2, 1, 40.0f, 0.02f, BlurMode::plane, 5)},
+        {"4x6 linear, coarse from 3 px, thickness",
+         horizon(4, 6, 1, 2, 2.0f, 0.02f, BlurMode::box)},
     };
     cases[7].params.horizon.thickness = 0.25f;
+    cases[8].params.horizon.lod_pixels = 16.0f;
+    cases[9].params.horizon.lod_pixels = 1.0f;
+    cases[10].params.horizon.lod_pixels = 3.0f;
+    cases[10].params.horizon.thickness = 0.25f;
     cases[3].params.horizon.seed = 0x123456789abcdef0ull;
     cases[3].params.sampling.noise_size = 7; // not the footprint: size 5 is given
     cases[0].params.sampling.noise_size = 7; // blur size 0: the horizon footprint 3, not 7
@@ -134,6 +144,14 @@ TEST_CASE("glsl: horizon shaders on our G-buffer are bit-identical to compute_ao
                       << ")");
             CHECK(d_raw.nonzero == 0);
             CHECK(d.nonzero == 0);
+            // From 1 and 3 px the coarse fetches change the answer on every mesh (from 16 px at
+            // this size, some meshes' radius stays below 16 px: the pyramid is then not read).
+            if (p.horizon.lod_pixels > 0.0f && p.horizon.lod_pixels < 4.0f) {
+                SsaoParams full = p;
+                full.horizon.lod_pixels = 0.0f;
+                CHECK(diff_stats(cpu_raw, compute_ao(ours.g, ours.proj, full, SimdPath::scalar, 1))
+                          .nonzero > 0);
+            }
         }
     }
 }
@@ -157,12 +175,16 @@ TEST_CASE("glsl: blur shaders on our AO are bit-identical to blur_ao", "[glsl]")
                           {BlurMode::box, 2, 4, 0.05f},    {BlurMode::box, 5, 4, 0.05f},
                           {BlurMode::box, 64, 4, 0.05f},   {BlurMode::depth, 0, 4, 0.05f},
                           {BlurMode::depth, 3, 4, 1e-4f},  {BlurMode::depth, 8, 4, 0.5f},
-                          {BlurMode::depth, 0, 7, 100.0f}, {BlurMode::none, 0, 4, 0.05f}};
+                          {BlurMode::depth, 0, 7, 100.0f}, {BlurMode::none, 0, 4, 0.05f},
+                          {BlurMode::plane, 0, 4, 0.003f}, {BlurMode::plane, 1, 4, 0.003f},
+                          {BlurMode::plane, 6, 4, 1e-5f},  {BlurMode::plane, 3, 4, 10.0f},
+                          {BlurMode::plane, 64, 4, 0.003f}};
     for (const Blur& b : blurs) {
         p.blur.mode = b.mode;
         p.blur.size = b.size;
         p.sampling.noise_size = b.noise;
         p.blur.depth_tolerance = b.tolerance;
+        p.blur.plane_tolerance = b.tolerance;
         const FloatPlane cpu = blur_ao(raw, ours.g, ours.proj, p, SimdPath::scalar, 1);
         const FloatPlane gl = renderer().blur_ao(raw, ours.g, ours.proj, p);
         const DiffStats d = diff_stats(cpu, gl);
@@ -175,7 +197,8 @@ TEST_CASE("glsl: blur shaders on our AO are bit-identical to blur_ao", "[glsl]")
     p.sampling.noise_size = 7;
     p.blur.size = 0;
     const FloatPlane hraw = compute_ao(ours.g, ours.proj, p, SimdPath::automatic, 2);
-    for (const BlurMode mode : {BlurMode::box, BlurMode::depth}) {
+    p.blur.plane_tolerance = 0.003f;
+    for (const BlurMode mode : {BlurMode::box, BlurMode::depth, BlurMode::plane}) {
         p.blur.mode = mode;
         const FloatPlane cpu = blur_ao(hraw, ours.g, ours.proj, p, SimdPath::scalar, 1);
         const FloatPlane gl = renderer().blur_ao(hraw, ours.g, ours.proj, p);

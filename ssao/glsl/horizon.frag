@@ -7,7 +7,10 @@
 // Bindings:
 //   texture unit 0  u_depth    the G-buffer's GL_DEPTH_COMPONENT32F texture (window depth,
 //                              GL_TEXTURE_COMPARE_MODE = GL_NONE), row 0 at the bottom
-//   texture unit 1  u_surface  horizon_surface.frag's output, RGBA32F (rd, slope_x, slope_y, 0)
+//   texture unit 1  u_surface  horizon_surface.frag's output, RGBA32F (rd, slope_x, slope_y, 0),
+//                              and with coarse fetches (u_lod_levels > 0) the pyramid levels of
+//                              horizon_pyramid.frag in the rows above (level l from row
+//                              u_lod_base_row[l])
 // Output: the raw AO, R32F at location 0. Uniforms: the HorizonJob fields as run_horizon_method
 // fills them, computed on the host in float (see the declarations).
 //
@@ -32,6 +35,10 @@ uniform int u_slices, u_steps;           // 1..64 each
 uniform float u_inv_steps;               // 1 / steps
 uniform bool u_quadratic_spacing;        // spacing_power == 2
 uniform uint u_seed;                     // uint32(seed) ^ uint32(seed >> 32)
+uniform ivec2 u_size;                    // W, H (the surface texture is taller with a pyramid)
+uniform int u_lod_levels;                // coarse levels built, 0 = full resolution only
+uniform float u_inv_lod_pixels;          // 1 / lod_pixels
+uniform float u_lod_base_row[6];         // first row of level l (HorizonJob::lod_base_row)
 
 layout(location = 0) out float o_ao;
 
@@ -183,8 +190,35 @@ float occlusion_falloff(float distance) {
     return w;
 }
 
+// coarse_texel: the pyramid texel that holds pixel (tx, ty) at the level for a step `offset`
+// pixels out, its row offset by its level's base row, and its centre in pixels.
+void coarse_texel(float offset, float tx, float ty, out float column, out float row,
+                  out float centre_x, out float centre_y) {
+    if (u_lod_levels == 0) {
+        column = tx;
+        row = ty;
+        centre_x = tx + 0.5;
+        centre_y = ty + 0.5;
+        return;
+    }
+    precise float ratio = offset * u_inv_lod_pixels;
+    precise float size = 1.0, inv_size = 1.0, base = 0.0, threshold = 1.0;
+    for (int l = 1; l <= u_lod_levels; ++l) {
+        const bool coarser = ratio >= threshold;
+        size = coarser ? size * 2.0 : size;
+        inv_size = coarser ? inv_size * 0.5 : inv_size;
+        base = coarser ? u_lod_base_row[l] : base;
+        threshold = threshold * 2.0;
+    }
+    precise float c = floor(tx * inv_size), r = floor(ty * inv_size);
+    column = c;
+    row = base + r;
+    centre_x = (c + 0.5) * size;
+    centre_y = (r + 0.5) * size;
+}
+
 void main() {
-    const ivec2 size = textureSize(u_surface, 0);
+    const ivec2 size = u_size;
     const int x = int(gl_FragCoord.x), y = int(gl_FragCoord.y); // centres at +0.5: truncation
     precise vec4 centre = texelFetch(u_surface, ivec2(x, y), 0);
     if (!(centre.x > 0.0)) { // background: nothing to occlude
@@ -250,10 +284,12 @@ void main() {
                     continue;
                 // Plane fetch: the texel's surface plane intersected with q's view ray.
                 precise float tx = floor(qx), ty = floor(qy);
-                precise vec4 texel = texelFetch(u_surface, ivec2(int(tx), int(ty)), 0);
+                precise float column, row, centre_x, centre_y;
+                coarse_texel(offset, tx, ty, column, row, centre_x, centre_y);
+                precise vec4 texel = texelFetch(u_surface, ivec2(int(column), int(row)), 0);
                 if (!(texel.x > 0.0)) continue; // background
                 precise float rd =
-                    (texel.x + texel.y * (qx - (tx + 0.5))) + texel.z * (qy - (ty + 0.5));
+                    (texel.x + texel.y * (qx - centre_x)) + texel.z * (qy - centre_y);
                 if (!(rd > 0.0)) continue;
                 // e = r(q) - F rd = rd (sample - F): one square root and one division.
                 precise float ndc_x = qx * u_two_over_size.x - 1.0;

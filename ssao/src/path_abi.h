@@ -108,7 +108,10 @@ struct PlaneBlurJob {
 };
 
 // Rows [y0, y1) of raw AO.
-using SeedRowsFn = void (*)(const SeedJob&, int y0, int y1);
+// Columns [x0, x1) of rows [y0, y1): x0 and x1 multiples of kSeedColumnBlock or x1 the width, so that
+// no SIMD group straddles two blocks (interleaved groups x lanes: at most 8 x 16).
+constexpr int kSeedColumnBlock = 128;
+using SeedRowsFn = void (*)(const SeedJob&, int x0, int x1, int y0, int y1);
 using HorizonRowsFn = void (*)(const HorizonJob&, int y0, int y1);
 // Horizontal pass over rows [y0, y1) from job.in to job.out, vertical pass likewise.
 using BlurRowsFn = void (*)(const BlurJob&, int y0, int y1);
@@ -129,7 +132,7 @@ extern const PathFunctions kAvx512Functions; // path_avx512.cpp
 extern const PathFunctions kNeonFunctions;   // path_neon.cpp (aarch64; the three above: x86-64)
 
 // The scalar references, the oracles of the SIMD twins.
-void seed_rows_reference(const SeedJob&, int y0, int y1);
+void seed_rows_reference(const SeedJob&, int x0, int x1, int y0, int y1);
 void horizon_rows_reference(const HorizonJob&, int y0, int y1);
 void blur_h_reference(const BlurJob&, int y0, int y1);
 void blur_v_reference(const BlurJob&, int y0, int y1);

@@ -1,5 +1,7 @@
 // The seed method's set-up: its sample kernel and noise texture from the seed, the noise tile laid
-// out along a row for the SIMD loads, then rows of raw AO in parallel.
+// out along a row for the SIMD loads, then tiles of raw AO in parallel.
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "methods.h"
@@ -9,8 +11,43 @@
 namespace ssao::detail {
 
 namespace {
-constexpr int kRowGrain = 4;
+
+// Pixels go out in tiles of 256 x 32 (a multiple of kSeedColumnBlock wide), the tiles in Morton
+// order. A sample lands up to the radius away from its pixel, a few hundred pixels at 1920x1080;
+// rows in order sweep that footprint across the whole width before coming back, so by the next
+// row band the texels have left the caches. Along a Morton curve consecutive tiles neighbour in
+// both directions and share most of their footprint. (seed_floor_bench, sponza, 16 samples at 5 %
+// of the diagonal, alternating with row order on an AMD EPYC VM: 0.81x the time at 1920x1080,
+// 0.71x at 3840x2160.) Each pixel is computed alone, so the order never changes a bit.
+constexpr int kTileWidth = 256, kTileHeight = 32;
+static_assert(kTileWidth % kSeedColumnBlock == 0, "tiles must not split a SIMD block");
+
+struct Tile {
+    int x, y; // in tiles
+};
+
+// Interleaves the bits of x and y (x in the even bits).
+uint64_t morton_key(uint32_t x, uint32_t y) {
+    uint64_t k = 0;
+    for (int b = 0; b < 32; ++b)
+        k |= (uint64_t((x >> b) & 1u) << (2 * b)) | (uint64_t((y >> b) & 1u) << (2 * b + 1));
+    return k;
 }
+
+std::vector<Tile> morton_tiles(int width, int height) {
+    const int nx = (width + kTileWidth - 1) / kTileWidth;
+    const int ny = (height + kTileHeight - 1) / kTileHeight;
+    std::vector<Tile> tiles;
+    tiles.reserve(size_t(nx) * size_t(ny));
+    for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x) tiles.push_back({x, y});
+    std::sort(tiles.begin(), tiles.end(), [](const Tile& a, const Tile& b) {
+        return morton_key(uint32_t(a.x), uint32_t(a.y)) < morton_key(uint32_t(b.x), uint32_t(b.y));
+    });
+    return tiles;
+}
+
+} // namespace
 
 void run_seed_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& ws) {
     const SeedSampling& sp = in.params.sampling;
@@ -72,7 +109,14 @@ void run_seed_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& ws)
     j.bias_eye = op.bias * op.radius;
     j.falloff_power = op.falloff_power;
     const SeedRowsFn rows = in.path.seed_rows;
-    parallel_chunks(in.threads, j.height, kRowGrain, [&](int y0, int y1) { rows(j, y0, y1); });
+    const std::vector<Tile> tiles = morton_tiles(j.width, j.height);
+    parallel_chunks(in.threads, int(tiles.size()), 1, [&](int t0, int t1) {
+        for (int t = t0; t < t1; ++t) {
+            const int x0 = tiles[size_t(t)].x * kTileWidth, y0 = tiles[size_t(t)].y * kTileHeight;
+            rows(j, x0, std::min(j.width, x0 + kTileWidth), y0,
+                 std::min(j.height, y0 + kTileHeight));
+        }
+    });
 }
 
 } // namespace ssao::detail

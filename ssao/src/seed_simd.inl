@@ -159,17 +159,17 @@ inline void score_sample(const SeedJob& j, PixelGroup& g, const SampleProbe& q) 
 
 constexpr int kGroups = 8; // interleaved pixel groups per step
 
-void seed_rows(const SeedJob& j, int y0, int y1) {
+void seed_rows(const SeedJob& j, int x0, int x1, int y0, int y1) {
     const F one = L::set1(1.0f);
     const F samples = L::set1(float(j.samples));
     for (int y = y0; y < y1; ++y) {
         float* out = j.out + size_t(y) * j.stride;
         const float v = (float(y) + 0.5f) / float(j.height);
         const float ndc_y_inv_p11 = (v * 2.0f - 1.0f) * j.inv_p11;
-        for (int x = 0; x < j.width; x += kGroups * L::kWidth) {
+        for (int x = x0; x < x1; x += kGroups * L::kWidth) {
             PixelGroup g[kGroups];
             int groups = 0, active[kGroups], n_active = 0;
-            for (; groups < kGroups && x + groups * L::kWidth < j.width; ++groups) {
+            for (; groups < kGroups && x + groups * L::kWidth < x1; ++groups) {
                 g[groups] = begin_group(j, x + groups * L::kWidth, y, ndc_y_inv_p11);
                 if (L::any(g[groups].foreground)) active[n_active++] = groups;
             }

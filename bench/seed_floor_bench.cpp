@@ -9,7 +9,8 @@
 //           the occluder, no tangent-plane test, no distance falloff): what the gathers cost
 //
 // Each comes with G pixel groups of 8 interleaved per sample (independent dependency chains for
-// the out-of-order core) and with the fetch as a hardware gather or as eight scalar loads.
+// the out-of-order core) and with the fetch as a hardware gather or as eight scalar loads, and
+// visits the pixels as the library does (256 x 32 tiles in Morton order).
 // Usage: seed_floor_bench [repeats=7] [samples=16] [radius as a fraction of the diagonal=0.05]
 //        [mesh=sponza] [sizes=both|1080|2160]
 #include <cmath>
@@ -25,6 +26,7 @@
 #include "ssao/ao/ssao.h"
 #include "ssao/ao/view_space.h"
 #include "ssao/core/parallel.h"
+#include "ssao/core/tiles.h"
 #include "ssao/scenes/scene.h"
 
 #if defined(__x86_64__)
@@ -124,7 +126,7 @@ FLOOR_AVX2 inline __m256 fetch(const float* base, __m256i idx, __m256 valid) {
 }
 
 template <int G, Fetch kFetch, Work kWork>
-FLOOR_AVX2 void floor_rows(const FloorJob& j, int y0, int y1) {
+FLOOR_AVX2 void floor_rows(const FloorJob& j, int x0, int x1, int y0, int y1) {
     const PixelFrames& f = *j.f;
     const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f),
                  half = _mm256_set1_ps(0.5f);
@@ -135,7 +137,7 @@ FLOOR_AVX2 void floor_rows(const FloorJob& j, int y0, int y1) {
     const __m256 samples = _mm256_set1_ps(float(j.samples));
     for (int y = y0; y < y1; ++y) {
         const size_t row = size_t(y) * j.stride;
-        for (int x = 0; x < j.width; x += 8 * G) {
+        for (int x = x0; x < x1; x += 8 * G) {
             Group g[G];
             for (int k = 0; k < G; ++k) {
                 const size_t at =
@@ -234,7 +236,7 @@ FLOOR_AVX2 void floor_rows(const FloorJob& j, int y0, int y1) {
                     }
                 }
             }
-            for (int k = 0; k < G && x + 8 * k < j.width; ++k) {
+            for (int k = 0; k < G && x + 8 * k < x1; ++k) {
                 const __m256 ao = _mm256_sub_ps(one, _mm256_div_ps(g[k].occ, samples));
                 _mm256_storeu_ps(j.out + row + size_t(x + 8 * k),
                                  _mm256_blendv_ps(one, ao, g[k].fg));
@@ -243,7 +245,7 @@ FLOOR_AVX2 void floor_rows(const FloorJob& j, int y0, int y1) {
     }
 }
 
-using RowsFn = void (*)(const FloorJob&, int, int);
+using RowsFn = void (*)(const FloorJob&, int, int, int, int);
 
 struct Kernel {
     const char* name;
@@ -334,6 +336,8 @@ int main(int argc, char** argv) {
         j.radius = p.occlusion.radius, j.inv_radius = 1.0f / p.occlusion.radius;
         j.bias_eye = p.occlusion.bias * p.occlusion.radius;
 
+        // The library's traversal: 256 x 32 tiles in Morton order (seed_method.cpp).
+        const std::vector<TileRect> tiles = morton_tiles(W, H, 256, 32);
         std::vector<FloatPlane> out(kKernelCount);
         SsaoWorkspace ws;
         std::vector<std::vector<double>> t(kKernelCount);
@@ -346,7 +350,12 @@ int main(int argc, char** argv) {
                     out[size_t(k)].resize(W, H);
                     j.out = out[size_t(k)].data();
                     const RowsFn rows = kKernels[k].rows;
-                    parallel_chunks(2, H, 4, [&](int y0, int y1) { rows(j, y0, y1); });
+                    parallel_chunks(2, int(tiles.size()), 1, [&](int t0, int t1) {
+                        for (int t = t0; t < t1; ++t) {
+                            const TileRect& q = tiles[size_t(t)];
+                            rows(j, q.x0, q.x1, q.y0, q.y1);
+                        }
+                    });
                 }
                 const double ms = bench::now_ms() - a;
                 if (r >= 0) t[size_t(k)].push_back(ms);

@@ -5,7 +5,8 @@ add_library(ssao_core
   src/parallel.cpp
   src/random.cpp
   src/det_math.cpp
-  src/simd_path.cpp)
+  src/simd_path.cpp
+  src/tiles.cpp)
 add_library(ssao::core ALIAS ssao_core)
 set_target_properties(ssao_core PROPERTIES EXPORT_NAME core)
 target_include_directories(ssao_core PUBLIC

@@ -2,6 +2,7 @@
 // SIMD lane), the PRNG streams, the SIMD path names.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include "ssao/core/error.h"
 #include "ssao/core/random.h"
 #include "ssao/core/simd_path.h"
+#include "ssao/core/tiles.h"
 
 // det_math_lanes_*.cpp: one per SIMD path of the target architecture (tests/CMakeLists.txt).
 using DetMathBatch = void (*)(const float*, const float*, int, float*, float*, float*, float*);
@@ -152,4 +154,35 @@ TEST_CASE("SIMD paths have one spelling", "[core]") {
     CHECK_THROWS_AS(ssao::parse_simd_path("sse"), ssao::Error);
     CHECK(ssao::resolve_simd_path(ssao::SimdPath::automatic) != ssao::SimdPath::automatic);
     CHECK(ssao::simd_path_supported(ssao::SimdPath::scalar));
+}
+
+TEST_CASE("morton_tiles: cover every pixel once, in Morton order of the tiles", "[core]") {
+    for (auto [w, h, tw, th] : {std::array<int, 4>{1920, 1080, 256, 32},
+                                {1, 1, 256, 32},
+                                {300, 7, 128, 2},
+                                {64, 64, 8, 8},
+                                {5, 3, 1, 1}}) {
+        INFO(w << "x" << h << " in " << tw << "x" << th);
+        const std::vector<ssao::TileRect> tiles = ssao::morton_tiles(w, h, tw, th);
+        std::vector<int> covered(size_t(w) * size_t(h), 0);
+        for (const ssao::TileRect& t : tiles) {
+            REQUIRE(t.x0 < t.x1);
+            REQUIRE(t.y0 < t.y1);
+            REQUIRE(t.x0 % tw == 0);
+            REQUIRE(t.y0 % th == 0);
+            REQUIRE(t.x1 <= w);
+            REQUIRE(t.y1 <= h);
+            for (int y = t.y0; y < t.y1; ++y)
+                for (int x = t.x0; x < t.x1; ++x) ++covered[size_t(y) * size_t(w) + size_t(x)];
+        }
+        for (int c : covered) REQUIRE(c == 1);
+    }
+    // The first tiles of a 4x4 grid trace the Z: (0,0) (1,0) (0,1) (1,1) (2,0) ...
+    const std::vector<ssao::TileRect> z = ssao::morton_tiles(4, 4, 1, 1);
+    const int expected[8][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0}, {3, 0}, {2, 1}, {3, 1}};
+    for (int i = 0; i < 8; ++i) {
+        CHECK(z[size_t(i)].x0 == expected[i][0]);
+        CHECK(z[size_t(i)].y0 == expected[i][1]);
+    }
+    CHECK(ssao::morton_tiles(0, 5, 4, 4).empty());
 }

@@ -1,12 +1,11 @@
 // The seed method's set-up: its sample kernel and noise texture from the seed, the noise tile laid
 // out along a row for the SIMD loads, then tiles of raw AO in parallel.
-#include <algorithm>
-#include <cstdint>
 #include <vector>
 
 #include "methods.h"
 #include "ssao/ao/sampling.h"
 #include "ssao/core/parallel.h"
+#include "ssao/core/tiles.h"
 
 namespace ssao::detail {
 
@@ -21,31 +20,6 @@ namespace {
 // 0.71x at 3840x2160.) Each pixel is computed alone, so the order never changes a bit.
 constexpr int kTileWidth = 256, kTileHeight = 32;
 static_assert(kTileWidth % kSeedColumnBlock == 0, "tiles must not split a SIMD block");
-
-struct Tile {
-    int x, y; // in tiles
-};
-
-// Interleaves the bits of x and y (x in the even bits).
-uint64_t morton_key(uint32_t x, uint32_t y) {
-    uint64_t k = 0;
-    for (int b = 0; b < 32; ++b)
-        k |= (uint64_t((x >> b) & 1u) << (2 * b)) | (uint64_t((y >> b) & 1u) << (2 * b + 1));
-    return k;
-}
-
-std::vector<Tile> morton_tiles(int width, int height) {
-    const int nx = (width + kTileWidth - 1) / kTileWidth;
-    const int ny = (height + kTileHeight - 1) / kTileHeight;
-    std::vector<Tile> tiles;
-    tiles.reserve(size_t(nx) * size_t(ny));
-    for (int y = 0; y < ny; ++y)
-        for (int x = 0; x < nx; ++x) tiles.push_back({x, y});
-    std::sort(tiles.begin(), tiles.end(), [](const Tile& a, const Tile& b) {
-        return morton_key(uint32_t(a.x), uint32_t(a.y)) < morton_key(uint32_t(b.x), uint32_t(b.y));
-    });
-    return tiles;
-}
 
 } // namespace
 
@@ -109,12 +83,11 @@ void run_seed_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& ws)
     j.bias_eye = op.bias * op.radius;
     j.falloff_power = op.falloff_power;
     const SeedRowsFn rows = in.path.seed_rows;
-    const std::vector<Tile> tiles = morton_tiles(j.width, j.height);
+    const std::vector<TileRect> tiles = morton_tiles(j.width, j.height, kTileWidth, kTileHeight);
     parallel_chunks(in.threads, int(tiles.size()), 1, [&](int t0, int t1) {
         for (int t = t0; t < t1; ++t) {
-            const int x0 = tiles[size_t(t)].x * kTileWidth, y0 = tiles[size_t(t)].y * kTileHeight;
-            rows(j, x0, std::min(j.width, x0 + kTileWidth), y0,
-                 std::min(j.height, y0 + kTileHeight));
+            const TileRect& r = tiles[size_t(t)];
+            rows(j, r.x0, r.x1, r.y0, r.y1);
         }
     });
 }

@@ -1,16 +1,24 @@
 // The horizon method's set-up: each pixel's surface as a screen-space plane of inverse eye distance
-// (the plane fetch of the steps, the centre's normal), then rows of raw AO in parallel.
+// (the plane fetch of the steps, the centre's normal), then tiles of raw AO in parallel.
 #include <algorithm>
 #include <vector>
 
 #include "methods.h"
 #include "ssao/core/parallel.h"
+#include "ssao/core/tiles.h"
 #include "surface.h"
 
 namespace ssao::detail {
 
 namespace {
 constexpr int kRowGrain = 4;
+// Pixels go out in 256 x 32 tiles in Morton order, as the seed method's (seed_method.cpp): a
+// pixel's slices reach its radius in every direction, and consecutive tiles of the curve share
+// most of those texels. (scaling_bench, sponza, 3 x 16 at full resolution, pairs of frames
+// alternating with row order on an AMD EPYC VM: 0.54x the time at 1920x1080, 0.50x at 3840x2160;
+// with coarse fetches from 16 px 0.95x and 0.73x.)
+constexpr int kTileWidth = 256, kTileHeight = 32;
+static_assert(kTileWidth % kSeedColumnBlock == 0, "tiles must not split a SIMD block");
 } // namespace
 
 // Rows of level l of the surface pyramid: level 0 padded to a multiple of 2^kMaxLod rows, so that
@@ -151,7 +159,13 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     for (int l = 0; l <= HorizonJob::kMaxLod; ++l)
         j.lod_base_row[l] = float(2 * Hp - ((2 * Hp) >> l));
     const HorizonRowsFn rows = in.path.horizon_rows;
-    parallel_chunks(in.threads, H, kRowGrain, [&](int y0, int y1) { rows(j, y0, y1); });
+    const std::vector<TileRect> tiles = morton_tiles(W, H, kTileWidth, kTileHeight);
+    parallel_chunks(in.threads, int(tiles.size()), 1, [&](int t0, int t1) {
+        for (int t = t0; t < t1; ++t) {
+            const TileRect& r = tiles[size_t(t)];
+            rows(j, r.x0, r.x1, r.y0, r.y1);
+        }
+    });
 }
 
 } // namespace ssao::detail

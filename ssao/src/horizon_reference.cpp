@@ -225,10 +225,10 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
 
 } // namespace
 
-void horizon_rows_reference(const HorizonJob& j, int y0, int y1) {
+void horizon_rows_reference(const HorizonJob& j, int x0, int x1, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
         float* out = j.out + size_t(y) * j.stride;
-        for (int x = 0; x < j.width; ++x) out[x] = ambient_occlusion(j, x, y);
+        for (int x = x0; x < x1; ++x) out[x] = ambient_occlusion(j, x, y);
     }
 }
 

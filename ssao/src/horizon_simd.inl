@@ -318,10 +318,10 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
 
 } // namespace horizon
 
-void horizon_rows(const HorizonJob& j, int y0, int y1) {
+void horizon_rows(const HorizonJob& j, int x0, int x1, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
         float* out = j.out + size_t(y) * j.stride;
-        for (int x = 0; x < j.width; x += horizon::L::kWidth)
+        for (int x = x0; x < x1; x += horizon::L::kWidth)
             horizon::L::store(out + x, horizon::group_ao(j, x, y));
     }
 }

@@ -112,7 +112,8 @@ struct PlaneBlurJob {
 // no SIMD group straddles two blocks (interleaved groups x lanes: at most 8 x 16).
 constexpr int kSeedColumnBlock = 128;
 using SeedRowsFn = void (*)(const SeedJob&, int x0, int x1, int y0, int y1);
-using HorizonRowsFn = void (*)(const HorizonJob&, int y0, int y1);
+// Columns [x0, x1) of rows [y0, y1), x0 and x1 as for SeedRowsFn.
+using HorizonRowsFn = void (*)(const HorizonJob&, int x0, int x1, int y0, int y1);
 // Horizontal pass over rows [y0, y1) from job.in to job.out, vertical pass likewise.
 using BlurRowsFn = void (*)(const BlurJob&, int y0, int y1);
 // Rows [y0, y1) of the plane-aware blur, job.in to job.out (whole images).
@@ -133,7 +134,7 @@ extern const PathFunctions kNeonFunctions;   // path_neon.cpp (aarch64; the thre
 
 // The scalar references, the oracles of the SIMD twins.
 void seed_rows_reference(const SeedJob&, int x0, int x1, int y0, int y1);
-void horizon_rows_reference(const HorizonJob&, int y0, int y1);
+void horizon_rows_reference(const HorizonJob&, int x0, int x1, int y0, int y1);
 void blur_h_reference(const BlurJob&, int y0, int y1);
 void blur_v_reference(const BlurJob&, int y0, int y1);
 void blur_plane_reference(const PlaneBlurJob&, int y0, int y1);

@@ -80,7 +80,11 @@ void prepare_view_space(const GBuffer& g, const Projection& proj, int threads, V
         for (int y = y0; y < y1; ++y) {
             const float* d = g.depth.row(y);
             float* e = eye_inv_w.row(y);
-            for (int x = 0; x < g.width(); ++x) e[x] = eye_distance(proj, d[x]);
+            // Inline, so that the compiler vectorizes the loop (IEEE division per lane: the same
+            // bits as eye_distance's).
+            const float inv_p32 = proj.inv_p32, p22_over_p32 = proj.p22_over_p32;
+            for (int x = 0; x < g.width(); ++x)
+                e[x] = detail::eye_w_at_ndc_depth(d[x] * 2.0f - 1.0f, inv_p32, p22_over_p32);
             for (size_t x = size_t(g.width()); x < stride; ++x) e[x] = 1.0f;
         }
     });

@@ -87,20 +87,34 @@ inline void resolve_row(const BandJob& j, int y, int xs, int xe) {
             const unsigned starts = (~L::bits(L::eq(r, L::rotate_up(r))) & all) | 1u;
             L::F n[3] = {zero, zero, zero};
             L::I op = r;
-            for (unsigned todo = starts & fg; todo; todo &= todo - 1) {
-                const unsigned l = unsigned(__builtin_ctz(todo));
-                const unsigned after = starts & ~((2u << l) - 1u); // later starts
-                const L::M m = L::from_bits((after ? after & -after : 1u << W) - (1u << l));
-                const NormalPlane& p = plane_of(j, prim[x + int(l)]);
+            const unsigned first = starts & fg;
+            if ((first & (first - 1)) == 0) {
+                // One run of foreground (the common case: a block inside one triangle): its plane
+                // on every lane, no blend. Background lanes get values too, which ok and the
+                // select below discard, so the foreground lanes' bits are the loop's.
+                const NormalPlane& p = plane_of(j, prim[x + __builtin_ctz(first)]);
                 const L::F dx = L::sub(xc, L::fset1(p.x0));
                 const L::F dy = L::fset1(fy - p.y0);
                 for (int c = 0; c < 3; ++c)
-                    n[c] =
-                        L::select(m,
-                                  L::add(L::add(L::fset1(p.q0[c]), L::mul(L::fset1(p.dqdx[c]), dx)),
-                                         L::mul(L::fset1(p.dqdy[c]), dy)),
-                                  n[c]);
-                op = L::select(m, L::iset1(int32_t(p.prim)), op);
+                    n[c] = L::add(L::add(L::fset1(p.q0[c]), L::mul(L::fset1(p.dqdx[c]), dx)),
+                                  L::mul(L::fset1(p.dqdy[c]), dy));
+                op = L::select(bg, r, L::iset1(int32_t(p.prim)));
+            } else {
+                for (unsigned todo = first; todo; todo &= todo - 1) {
+                    const unsigned l = unsigned(__builtin_ctz(todo));
+                    const unsigned after = starts & ~((2u << l) - 1u); // later starts
+                    const L::M m = L::from_bits((after ? after & -after : 1u << W) - (1u << l));
+                    const NormalPlane& p = plane_of(j, prim[x + int(l)]);
+                    const L::F dx = L::sub(xc, L::fset1(p.x0));
+                    const L::F dy = L::fset1(fy - p.y0);
+                    for (int c = 0; c < 3; ++c)
+                        n[c] = L::select(
+                            m,
+                            L::add(L::add(L::fset1(p.q0[c]), L::mul(L::fset1(p.dqdx[c]), dx)),
+                                   L::mul(L::fset1(p.dqdy[c]), dy)),
+                            n[c]);
+                    op = L::select(m, L::iset1(int32_t(p.prim)), op);
+                }
             }
             const L::F len2 =
                 L::add(L::add(L::mul(n[0], n[0]), L::mul(n[1], n[1])), L::mul(n[2], n[2]));

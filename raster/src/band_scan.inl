@@ -63,16 +63,19 @@ inline float window_depth(const ScanTri& t, double z_row, int x) {
 // 0: x >= -floor((e + k b) / d) for a left edge (a = d > 0), x <= floor((e + k b) / d) for a right
 // edge (a = -d < 0). Lanes 0-1 hold left edges, 2-3 right ones; a triangle has one or two of each,
 // and an unused lane holds an edge that never binds (0 / 1 on the left, 2^40 / 1 on the right).
+// inv is 1 / d, correctly rounded (one division per edge, not one per row).
 struct EdgeRows {
-    double e[4], b[4], d[4];
+    double e[4], b[4], d[4], inv[4];
 };
 
 // Span bounds of rows [0, nrows), kWidth / 2 rows per operation; lo > hi marks an empty row. Writes
 // whole groups of rows (the arrays hold kMaxRows). Per row and edge, q = floor((e + k b) / d) in
-// double: all operands are integers below 2^53, so e + k b and q d are exact, and the correctly
-// rounded quotient is within 1/2 of the true one, so its floor is off by at most one, which the
-// exact remainder e + k b - q d detects. The result is the exact integer bound, whatever the lane
-// width, and there is no state carried from row to row.
+// double: all operands are integers below 2^53, so e + k b and q d are exact. The quotient is
+// estimated as (e + k b) * inv: two roundings, a relative error below 2^-52, and |(e + k b) / d| <
+// 2^45 for a sloped edge (d >= 256), so the estimate is within 2^-7 of the true quotient (exact for
+// the unused lanes, d = 1) and its floor is off by at most one, which the exact remainder e + k b -
+// q d detects. The result is the exact integer bound, whatever the lane width, and there is no
+// state carried from row to row.
 inline void row_spans(const EdgeRows& er, int nrows, double width, int32_t* lo, int32_t* hi) {
     const L::D zero = L::dset1(0.0), w = L::dset1(width);
     const L::D lo_max = L::dset1(width + 1.0), hi_min = L::dset1(-1.0);
@@ -82,7 +85,7 @@ inline void row_spans(const EdgeRows& er, int nrows, double width, int32_t* lo, 
         for (int i = 0; i < 4; ++i) {
             const L::D d = L::dset1(er.d[i]);
             const L::D ek = L::add(L::dset1(er.e[i]), L::mul(kk, L::dset1(er.b[i])));
-            L::D q = L::floor(L::div(ek, d));
+            L::D q = L::floor(L::mul(ek, L::dset1(er.inv[i])));
             const L::D r = L::sub(ek, L::mul(q, d));
             q = L::dec_where(L::lt(r, zero), q);
             q = L::inc_where(L::ge(r, d), q);
@@ -121,12 +124,17 @@ struct TriLanes {
 // masked store.
 inline void depth_block(const TriLanes& c, L::D z_lo, L::D z_hi, L::M cover, float* depth,
                         uint32_t* records) {
+    // Both loads before either store: the depth and record planes usually lie at the same offset
+    // from a page boundary (large aligned allocations), and a load issued after a store with the
+    // same address bits 0-11 can wait for that store's data (4 KiB aliasing), which here is the end
+    // of the block's whole computation.
+    const L::F d = L::fload(depth);
+    const L::I r = L::iload(records);
     L::F z = L::narrow(z_lo, z_hi);
     z = L::min(L::max(z, L::fzero()), L::fset1(1.0f));
-    const L::F d = L::fload(depth);
     const L::M pass = L::mand(L::lt(z, d), cover);
     L::fstore(depth, L::select(pass, z, d));
-    L::istore(records, L::select(pass, c.rec, L::iload(records)));
+    L::istore(records, L::select(pass, c.rec, r));
 }
 
 // The depth test over pixels [xa, xb] of one row, the first of equal depths winning, in aligned
@@ -209,16 +217,19 @@ inline void raster_pair(const ScanTri& t, int tx0, int ty0, int tx1, int ty1, Ro
         er.e[lane] = double(e[i]);
         er.b[lane] = double(b[i]);
         er.d[lane] = double(a[i] > 0 ? a[i] : -a[i]);
+        er.inv[lane] = 1.0 / er.d[lane];
     }
     for (; nl < 2; ++nl) {
         er.e[nl] = 0.0;
         er.b[nl] = 0.0;
         er.d[nl] = 1.0;
+        er.inv[nl] = 1.0;
     }
     for (; nr < 4; ++nr) {
         er.e[nr] = 0x1p40;
         er.b[nr] = 0.0;
         er.d[nr] = 1.0;
+        er.inv[nr] = 1.0;
     }
     const int nrows = y1 - y0 + 1;
     alignas(64) int32_t lo[kMaxRows], hi[kMaxRows];

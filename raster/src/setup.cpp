@@ -118,9 +118,13 @@ inline bool project(const Setup& s, const glm::dvec4& c, Projected& p) {
 }
 
 // Snaps one (already clipped and projected) triangle into `t` and `np`; false (and counted) when it
-// has no area, faces away (when culling) or covers no pixel centre.
-bool assemble(const Setup& s, const Projected* const* pv, const glm::vec3* const* nrm,
-              uint32_t prim, ScanTri& t, NormalPlane& np, TriangleCounts& counts) {
+// has no area, faces away (when culling) or covers no pixel centre. Inlined into the loop over
+// unclipped triangles, which then passes the vertices in registers (out of line it costs about 10 %
+// of the set-up); the rare pieces of clipped triangles call it through assemble_clipped.
+__attribute__((always_inline)) inline bool assemble(const Setup& s, const Projected* const* pv,
+                                                    const glm::vec3* const* nrm, uint32_t prim,
+                                                    ScanTri& t, NormalPlane& np,
+                                                    TriangleCounts& counts) {
     int64_t x[3], y[3];
     double wz[3], inv_w[3], xw[3], yw[3];
     for (int i = 0; i < 3; ++i) {
@@ -201,6 +205,13 @@ bool assemble(const Setup& s, const Projected* const* pv, const glm::vec3* const
         np.dqdy[c] = float(ddy);
     }
     return true;
+}
+
+__attribute__((noinline)) bool assemble_clipped(const Setup& s, const Projected* const* pv,
+                                                const glm::vec3* const* nrm, uint32_t prim,
+                                                ScanTri& t, NormalPlane& np,
+                                                TriangleCounts& counts) {
+    return assemble(s, pv, nrm, prim, t, np, counts);
 }
 
 bool finite4(const glm::dvec4& v) {
@@ -285,7 +296,7 @@ void setup_chunk(const FrameInputs& in, RasterFrame& f, int c, int64_t* sort_ns)
                                            flat ? &face_normal : &fan[2]->normal};
                 ScanTri t;
                 NormalPlane np;
-                if (assemble(s, pv, nrm, uint32_t(tri), t, np, counts)) {
+                if (assemble_clipped(s, pv, nrm, uint32_t(tri), t, np, counts)) {
                     bin_triangle(s, t, ntri + uint32_t(out.overflow.size()), out);
                     out.overflow.push_back(t);
                     out.overflow_normals.push_back(np);

@@ -271,11 +271,13 @@ inline bool small_setup(const ScanTri& t, int x0, int x1, int y0, int& wx, Small
     return true;
 }
 
-// Up to kWindowBlocks blocks starting at wx, rows y0..y1, columns x0..x1.
-inline void small_pair(const ScanTri& t, const TriLanes& c, const SmallEdges& se, int wx, int x0,
-                       int x1, int y0, int y1, float* depth, uint32_t* records, size_t stride) {
-    constexpr int W = L::kWidth;
-    const int nb = (x1 - wx) / W + 1;
+// NB blocks starting at wx, rows y0..y1, columns x0..x1. NB is a constant, so the loops over the
+// blocks of a row unroll: a row costs no branch, where a loop over a count that differs from one
+// triangle to the next costs a mispredicted exit on many rows.
+template <int NB>
+inline void small_blocks(const ScanTri& t, const TriLanes& c, const SmallEdges& se, int wx, int x0,
+                         int x1, int y0, int y1, float* depth, uint32_t* records, size_t stride) {
+    constexpr int W = L::kWidth, nb = NB;
     const L::I iota = L::iiota();
     L::I e[3], b[3], step[3];
     for (int i = 0; i < 3; ++i) {
@@ -285,8 +287,8 @@ inline void small_pair(const ScanTri& t, const TriLanes& c, const SmallEdges& se
     }
     // Per block: the columns inside [x0, x1], and the x part of the depth plane,
     // dzdx ((x + 0.5) - x0), which is the same on every row.
-    L::M in[kWindowBlocks];
-    L::D dz[kWindowBlocks][2];
+    L::M in[NB];
+    L::D dz[NB][2];
     const L::I lo = L::iset1(x0 - 1), hi = L::iset1(x1 + 1);
     const L::D xl = L::add(L::dset1(double(wx)), L::add(L::diota(), L::dset1(0.5)));
     for (int k = 0; k < nb; ++k) {
@@ -303,12 +305,32 @@ inline void small_pair(const ScanTri& t, const TriLanes& c, const SmallEdges& se
         const L::D zr = L::dset1(row_depth(t, y));
         L::I ek[3] = {e[0], e[1], e[2]};
         for (int k = 0; k < nb; ++k) {
-            const L::M cover = L::mand(L::mand(in[k], L::gt(ek[0], neg)),
-                                       L::mand(L::gt(ek[1], neg), L::gt(ek[2], neg)));
+            // All three edge values >= 0 exactly when none has its sign bit set.
+            const L::M cover = L::mand(in[k], L::gt(L::bor(L::bor(ek[0], ek[1]), ek[2]), neg));
             depth_block(c, L::add(zr, dz[k][0]), L::add(zr, dz[k][1]), cover, d + W * k, r + W * k);
             for (int i = 0; i < 3; ++i) ek[i] = L::add(ek[i], step[i]);
         }
         for (int i = 0; i < 3; ++i) e[i] = L::add(e[i], b[i]);
+    }
+}
+
+// Up to kWindowBlocks blocks starting at wx, rows y0..y1, columns x0..x1.
+inline void small_pair(const ScanTri& t, const TriLanes& c, const SmallEdges& se, int wx, int x0,
+                       int x1, int y0, int y1, float* depth, uint32_t* records, size_t stride) {
+    static_assert(kWindowBlocks == 4, "one case per window width");
+    switch ((x1 - wx) / L::kWidth + 1) {
+    case 1:
+        small_blocks<1>(t, c, se, wx, x0, x1, y0, y1, depth, records, stride);
+        break;
+    case 2:
+        small_blocks<2>(t, c, se, wx, x0, x1, y0, y1, depth, records, stride);
+        break;
+    case 3:
+        small_blocks<3>(t, c, se, wx, x0, x1, y0, y1, depth, records, stride);
+        break;
+    default:
+        small_blocks<4>(t, c, se, wx, x0, x1, y0, y1, depth, records, stride);
+        break;
     }
 }
 

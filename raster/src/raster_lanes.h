@@ -75,6 +75,7 @@ struct Lanes {
     static I iload(const uint32_t* p) { return _mm_load_si128(reinterpret_cast<const I*>(p)); }
     static void istore(uint32_t* p, I v) { _mm_store_si128(reinterpret_cast<I*>(p), v); }
     static I add(I a, I b) { return _mm_add_epi32(a, b); }
+    static I bor(I a, I b) { return _mm_or_si128(a, b); }
     static I mullo(I a, I b) { return _mm_mullo_epi32(a, b); }
     static M eq(I a, I b) { return _mm_castsi128_ps(_mm_cmpeq_epi32(a, b)); }
     static M gt(I a, I b) { return _mm_castsi128_ps(_mm_cmpgt_epi32(a, b)); }
@@ -149,6 +150,7 @@ struct Lanes {
     static I iload(const uint32_t* p) { return _mm256_load_si256(reinterpret_cast<const I*>(p)); }
     static void istore(uint32_t* p, I v) { _mm256_store_si256(reinterpret_cast<I*>(p), v); }
     static I add(I a, I b) { return _mm256_add_epi32(a, b); }
+    static I bor(I a, I b) { return _mm256_or_si256(a, b); }
     static I mullo(I a, I b) { return _mm256_mullo_epi32(a, b); }
     static M eq(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpeq_epi32(a, b)); }
     static M gt(I a, I b) { return _mm256_castsi256_ps(_mm256_cmpgt_epi32(a, b)); }
@@ -229,6 +231,7 @@ struct Lanes {
     static I iload(const uint32_t* p) { return _mm512_load_si512(p); }
     static void istore(uint32_t* p, I v) { _mm512_store_si512(p, v); }
     static I add(I a, I b) { return _mm512_add_epi32(a, b); }
+    static I bor(I a, I b) { return _mm512_or_si512(a, b); }
     static I mullo(I a, I b) { return _mm512_mullo_epi32(a, b); }
     static M eq(I a, I b) { return _mm512_cmpeq_epi32_mask(a, b); }
     static M gt(I a, I b) { return _mm512_cmpgt_epi32_mask(a, b); }
@@ -313,6 +316,7 @@ struct Lanes {
     static I iload(const uint32_t* p) { return vreinterpretq_s32_u32(vld1q_u32(p)); }
     static void istore(uint32_t* p, I v) { vst1q_u32(p, vreinterpretq_u32_s32(v)); }
     static I add(I a, I b) { return vaddq_s32(a, b); }
+    static I bor(I a, I b) { return vorrq_s32(a, b); }
     static I mullo(I a, I b) { return vmulq_s32(a, b); }
     static M eq(I a, I b) { return vceqq_s32(a, b); }
     static M gt(I a, I b) { return vcgtq_s32(a, b); } // signed, as _mm_cmpgt_epi32

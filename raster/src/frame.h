@@ -6,8 +6,15 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
+#include <new>
+#include <type_traits>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include <glm/glm.hpp>
 
@@ -63,6 +70,23 @@ struct VertexOut {
     uint32_t code;
 };
 
+// Memory for the set-up records (Slots), which the tiles read by triangle, scattered over
+// megabytes: from 2 MiB on it is 2 MiB aligned and asked for transparent huge pages (Linux), as
+// the G-buffer's planes are (core/src/plane.cpp), so that those reads do not each need a page walk
+// of their own (about 1.5 % of a sponza frame at 1920x1080). `bytes` is rounded up to what was
+// allocated. Throws std::bad_alloc; free with std::free.
+inline void* scratch_alloc(size_t& bytes) {
+    constexpr size_t kHuge = size_t(2) << 20;
+    const size_t align = bytes >= kHuge ? kHuge : alignof(std::max_align_t);
+    bytes = (bytes + align - 1) / align * align;
+    void* p = std::aligned_alloc(align, bytes == 0 ? align : bytes);
+    if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (align == kHuge) madvise(p, bytes, MADV_HUGEPAGE); // a hint: failure changes nothing
+#endif
+    return p;
+}
+
 // The vertex stage's output, by vertex.
 struct VertexData {
     std::vector<glm::dvec4> clip;
@@ -89,14 +113,20 @@ struct alignas(64) ChunkOut {
 };
 
 // An array of trivially copyable records that keeps its memory from frame to frame and never
-// initializes it (only binned slots are ever written and read).
+// initializes it (only binned slots are ever written and read); scratch_alloc's memory.
 template <class T> struct Slots {
-    std::unique_ptr<T[]> data;
+    static_assert(std::is_trivially_copyable_v<T>, "records are used without construction");
+    struct Free {
+        void operator()(T* p) const { std::free(p); }
+    };
+    std::unique_ptr<T, Free> data;
     size_t capacity = 0;
     T* reserve(size_t n) {
         if (n > capacity) {
-            data.reset(new T[n]);
-            capacity = n;
+            data.reset(); // first: a frame that grows never needs the old records
+            size_t bytes = n * sizeof(T);
+            data.reset(static_cast<T*>(scratch_alloc(bytes)));
+            capacity = bytes / sizeof(T);
         }
         return data.get();
     }

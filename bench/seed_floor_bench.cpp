@@ -1,7 +1,8 @@
 // The seed kernel against its floor: minimal AVX2 kernels of the seed method's per-sample
 // arithmetic (nothing else: the per-pixel frame is precomputed, there is no early-out and no
 // branch), run on the same depth buffer and timed frame by frame alternating with the library's
-// kernel, at 1920x1080 and 3840x2160 with the same world radius.
+// kernel, at 1920x1080 and 3840x2160 with the same world radius (one size after the other: the
+// cost of 4K against 1080p, the sizes alternating, is scaling_bench's).
 //
 //   full    every operation of a seed sample (seed_reference.cpp, steps 2-5), branch-free; its
 //           output must be the library's raw AO bit for bit, which proves it does the same work
@@ -304,7 +305,6 @@ int main(int argc, char** argv) {
     std::printf(
         "| size | kernel | ms | ns per pixel-sample | / floor (fastest full kernel) | same bits "
         "as the library |\n|---|---|---:|---:|---:|---|\n");
-    std::vector<std::vector<double>> ns_per(2);
     int status = 0;
     const std::pair<int, int> sizes[] = {{1920, 1080}, {3840, 2160}};
     for (int s = 0; s < 2; ++s) {
@@ -370,20 +370,12 @@ int main(int argc, char** argv) {
             const double ms = bench::median(t[size_t(k)]);
             const bool same = same_bits(out[size_t(k)], out[0]);
             if (kKernels[k].same_bits && !same) status = 1;
-            ns_per[size_t(s)].push_back(ms * 1e6 / px_samples);
             std::printf("| %dx%d | %s | %.2f | %.3f | %.2fx | %s |\n", W, H, kKernels[k].name, ms,
                         ms * 1e6 / px_samples, ms / floor_ms,
                         kKernels[k].same_bits ? (same ? "yes" : "NO") : "(not the same work)");
         }
         std::fflush(stdout);
     }
-    if (which == "both") {
-        std::printf("\n4K against 1080p, ns per pixel-sample (same world radius):\n\n| kernel | "
-                    "1080p | 2160p | 2160p / 1080p |\n|---|---:|---:|---:|\n");
-    }
-    for (int k = 0; which == "both" && k < kKernelCount; ++k)
-        std::printf("| %s | %.3f | %.3f | %.2fx |\n", kKernels[k].name, ns_per[0][size_t(k)],
-                    ns_per[1][size_t(k)], ns_per[1][size_t(k)] / ns_per[0][size_t(k)]);
     if (status) std::printf("\nFAILED: a full floor kernel did not give the library's bits\n");
     return status;
 }

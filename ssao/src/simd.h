@@ -118,9 +118,8 @@ struct Lanes {
     template <int n> static I isrl(I a) { return _mm256_srli_epi32(a, n); }
     static F from_int(I a) { return _mm256_cvtepi32_ps(a); }
     // Eight scalar loads, then the fallback blended in, as the SSE4.1 twin (same contract: every
-    // lane loads). vgatherdps is microcoded on AMD's Zen cores and serialises the loads of the
-    // gathers in flight; separate loads overlap their misses (bench/seed_floor_bench: 0.79-0.90x
-    // the time of the gather instruction on an AMD EPYC VM).
+    // lane loads). vgatherdps is microcoded on AMD's Zen cores: the separate loads took 0.90-0.99x
+    // its time in the seed kernel (bench/seed_floor_bench, AMD EPYC VM, quiet).
     static F gather(const float* base, I idx, M m, F fallback) {
         alignas(32) uint32_t i[8];
         _mm256_store_si256(reinterpret_cast<__m256i*>(i), idx);

@@ -108,8 +108,8 @@ struct PlaneBlurJob {
 };
 
 // Rows [y0, y1) of raw AO.
-// Columns [x0, x1) of rows [y0, y1): x0 and x1 multiples of kSeedColumnBlock or x1 the width, so that
-// no SIMD group straddles two blocks (interleaved groups x lanes: at most 8 x 16).
+// Columns [x0, x1) of rows [y0, y1): x0 and x1 multiples of kSeedColumnBlock or x1 the width, so
+// that no SIMD group straddles two blocks (interleaved groups x lanes: at most 8 x 16).
 constexpr int kSeedColumnBlock = 128;
 using SeedRowsFn = void (*)(const SeedJob&, int x0, int x1, int y0, int y1);
 // Columns [x0, x1) of rows [y0, y1), x0 and x1 as for SeedRowsFn.

@@ -80,16 +80,19 @@ TEST_CASE("horizon: every SIMD path and thread count gives the scalar bits on ev
             struct Variant {
                 int slices, steps, power, falloff;
                 float bias, thickness, lod;
+                int resolution = 1;
             };
             for (const Variant v :
                  {Variant{2, 8, 2, 1, 0.02f, 0.0f, 0.0f}, Variant{3, 5, 1, 0, 0.0f, 0.0f, 0.0f},
                   Variant{1, 4, 2, 2, 0.1f, 0.0f, 0.0f}, Variant{2, 6, 2, 1, 0.02f, 0.25f, 0.0f},
-                  Variant{2, 9, 2, 1, 0.02f, 0.0f, 2.0f},
-                  Variant{1, 7, 1, 1, 0.02f, 0.25f, 5.5f}}) {
+                  Variant{2, 9, 2, 1, 0.02f, 0.0f, 2.0f}, Variant{1, 7, 1, 1, 0.02f, 0.25f, 5.5f},
+                  Variant{2, 8, 2, 1, 0.02f, 0.0f, 0.0f, 2},
+                  Variant{1, 7, 1, 1, 0.02f, 0.25f, 5.5f, 2}}) {
                 SsaoParams p = horizon_params(default_radius(s.mesh), v.slices, v.steps);
                 p.horizon.spacing_power = v.power;
                 p.horizon.thickness = v.thickness;
                 p.horizon.lod_pixels = v.lod;
+                p.horizon.resolution = v.resolution;
                 p.occlusion.falloff_power = v.falloff;
                 p.occlusion.bias = v.bias;
                 const uint64_t ref = hash_plane(compute_ao(r.g, r.proj, p, SimdPath::scalar, 1));
@@ -98,7 +101,8 @@ TEST_CASE("horizon: every SIMD path and thread count gives the scalar bits on ev
                         if (k == SimdPath::scalar && threads == 1) continue;
                         INFO(view << " " << w << "x" << h << " " << to_string(k) << " threads "
                                   << threads << " slices " << v.slices << " steps " << v.steps
-                                  << " thickness " << v.thickness << " lod " << v.lod);
+                                  << " thickness " << v.thickness << " lod " << v.lod
+                                  << " resolution " << v.resolution);
                         CHECK(hash_plane(compute_ao(r.g, r.proj, p, k, threads)) == ref);
                     }
             }
@@ -117,19 +121,24 @@ TEST_CASE("horizon: planes up to 85 degrees from the view do not occlude themsel
         cam.width = 128;
         cam.height = 96;
         const Rendered r = render(quads({{-u - v, u - v, u + v, -u + v}}), cam);
-        for (SimdPath k : supported_paths()) {
-            const FloatPlane ao = compute_ao(r.g, r.proj, horizon_params(0.3f, 4, 8), k, 2);
-            size_t n = 0;
-            for (int y = 0; y < cam.height; ++y)
-                for (int x = 0; x < cam.width; ++x)
-                    if (r.g.depth.at(x, y) < 1.0f) {
-                        INFO("angle " << angle << " path " << to_string(k) << " pixel " << x << ","
-                                      << y);
-                        REQUIRE(ao.at(x, y) == 1.0f);
-                        ++n;
-                    }
-            CHECK(n > 1000);
-        }
+        // On 2x2 blocks the grid's NDC and pixels per unit are half the image's: a mismatch
+        // would tilt the reconstructed plane and occlude it.
+        for (int resolution : {1, 2})
+            for (SimdPath k : supported_paths()) {
+                SsaoParams p = horizon_params(0.3f, 4, 8);
+                p.horizon.resolution = resolution;
+                const FloatPlane ao = compute_ao(r.g, r.proj, p, k, 2);
+                size_t n = 0;
+                for (int y = 0; y < cam.height; ++y)
+                    for (int x = 0; x < cam.width; ++x)
+                        if (r.g.depth.at(x, y) < 1.0f) {
+                            INFO("angle " << angle << " path " << to_string(k) << " resolution "
+                                          << resolution << " pixel " << x << "," << y);
+                            REQUIRE(ao.at(x, y) == 1.0f);
+                            ++n;
+                        }
+                CHECK(n > 1000);
+            }
     }
 }
 
@@ -147,38 +156,44 @@ TEST_CASE("horizon: a crease matches the ray-traced reference and ends at the ra
     cam.height = 120;
     const Rendered r = render(m, cam);
     const float radius = 0.5f;
-    const FloatPlane ao =
-        compute_ao(r.g, r.proj, horizon_params(radius, 16, 16), SimdPath::automatic, 2);
     reference::RayAoParams rp;
     rp.rays = 256;
     rp.radius = radius;
     rp.falloff_power = 1;
     const reference::RayTracer tracer(m, 2);
     const FloatPlane rt = tracer.ambient_occlusion(cam, r.g, rp, 2);
-    const reference::ErrorStats e = reference::compare_foreground(ao, rt, r.g);
-    std::printf("horizon crease 16x16 vs ray traced: RMSE %.4f, bias %+.4f\n", e.rmse, e.bias);
-    CHECK(e.rmse < 0.03);
-    CHECK(std::fabs(e.bias) < 0.01);
-    // A point farther than R from the crease sees no occluder within R: exactly unoccluded. The
-    // margin is the plane fetch's reach: a texel's plane is extrapolated up to half a texel
-    // (0.02 here, 4 % of R) past the crease.
     const glm::dmat4 inv =
         glm::inverse(glm::dmat4(projection_matrix(cam)) * glm::dmat4(view_matrix(cam)));
-    int far = 0;
-    for (int y = 0; y < cam.height; ++y)
-        for (int x = 0; x < cam.width; ++x) {
-            const double d = r.g.depth.at(x, y);
-            if (!(d < 1.0)) continue;
-            const glm::dvec4 ndc((x + 0.5) / cam.width * 2 - 1, (y + 0.5) / cam.height * 2 - 1,
-                                 d * 2 - 1, 1.0);
-            const glm::dvec4 w = inv * ndc;
-            const double to_crease = std::max(w.y / w.w, w.z / w.w); // floor: z, wall: y
-            if (to_crease > 1.1 * radius) {
-                INFO("pixel " << x << "," << y << " " << to_crease << " from the crease");
-                CHECK(ao.at(x, y) == 1.0f);
-                ++far;
+    for (int resolution : {1, 2}) {
+        SsaoParams p = horizon_params(radius, 16, 16);
+        p.horizon.resolution = resolution;
+        const FloatPlane ao = compute_ao(r.g, r.proj, p, SimdPath::automatic, 2);
+        const reference::ErrorStats e = reference::compare_foreground(ao, rt, r.g);
+        std::printf("horizon crease 16x16 on %dx%d pixels vs ray traced: RMSE %.4f, bias %+.4f\n",
+                    resolution, resolution, e.rmse, e.bias);
+        CHECK(e.rmse < 0.03);
+        CHECK(std::fabs(e.bias) < 0.01);
+        // A point farther than R from the crease sees no occluder within R: exactly unoccluded.
+        // The margin is the plane fetch's reach: a texel's plane is extrapolated up to half a
+        // texel (0.02 here, 4 % of R) past the crease; on 2x2 blocks a pixel also takes the AO
+        // of grid pixels up to 1.5 pixels away, each with its own reach (together 16 % of R).
+        const double margin = resolution == 1 ? 1.1 : 1.2;
+        int far = 0;
+        for (int y = 0; y < cam.height; ++y)
+            for (int x = 0; x < cam.width; ++x) {
+                const double d = r.g.depth.at(x, y);
+                if (!(d < 1.0)) continue;
+                const glm::dvec4 ndc((x + 0.5) / cam.width * 2 - 1, (y + 0.5) / cam.height * 2 - 1,
+                                     d * 2 - 1, 1.0);
+                const glm::dvec4 w = inv * ndc;
+                const double to_crease = std::max(w.y / w.w, w.z / w.w); // floor: z, wall: y
+                if (to_crease > margin * radius) {
+                    INFO("pixel " << x << "," << y << " " << to_crease << " from the crease");
+                    CHECK(ao.at(x, y) == 1.0f);
+                    ++far;
+                }
             }
-        }
-    CHECK(far > 1000);
+        CHECK(far > 1000);
+    }
 }
 #endif

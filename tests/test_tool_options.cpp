@@ -36,8 +36,8 @@ bool same_params(const SsaoParams& a, const SsaoParams& b) {
     const auto& [b_radius, b_bias, b_falloff] = b_occlusion;
     const auto& [a_samples, a_noise, a_seed, a_hemisphere] = a_sampling;
     const auto& [b_samples, b_noise, b_seed, b_hemisphere] = b_sampling;
-    const auto& [a_slices, a_steps, a_spacing, a_hseed, a_thickness, a_lod] = a_horizon;
-    const auto& [b_slices, b_steps, b_spacing, b_hseed, b_thickness, b_lod] = b_horizon;
+    const auto& [a_slices, a_steps, a_spacing, a_hseed, a_thickness, a_lod, a_res] = a_horizon;
+    const auto& [b_slices, b_steps, b_spacing, b_hseed, b_thickness, b_lod, b_res] = b_horizon;
     const auto& [a_mode, a_size, a_tolerance, a_plane_tolerance] = a_blur;
     const auto& [b_mode, b_size, b_tolerance, b_plane_tolerance] = b_blur;
     return a_method == b_method && a_radius == b_radius && a_bias == b_bias &&
@@ -45,10 +45,11 @@ bool same_params(const SsaoParams& a, const SsaoParams& b) {
            a_seed == b_seed && a_hemisphere == b_hemisphere && a_mode == b_mode &&
            a_size == b_size && a_tolerance == b_tolerance && a_slices == b_slices &&
            a_steps == b_steps && a_spacing == b_spacing && a_hseed == b_hseed &&
-           a_plane_tolerance == b_plane_tolerance && a_thickness == b_thickness && a_lod == b_lod;
+           a_plane_tolerance == b_plane_tolerance && a_thickness == b_thickness && a_lod == b_lod &&
+           a_res == b_res;
 }
 
-// The 18 fields of SsaoParams, as validate() names them.
+// The 19 fields of SsaoParams, as validate() names them.
 const std::set<std::string> kFields = {"method",
                                        "radius",
                                        "bias",
@@ -63,6 +64,7 @@ const std::set<std::string> kFields = {"method",
                                        "horizon_seed",
                                        "horizon_thickness",
                                        "horizon_lod_pixels",
+                                       "horizon_resolution",
                                        "blur",
                                        "blur_size",
                                        "blur_depth_tolerance",
@@ -279,6 +281,8 @@ TEST_CASE("options: a command line sets every field, and only the fields it name
                                            "0.5",
                                            "--horizon-lod",
                                            "6",
+                                           "--horizon-resolution",
+                                           "2",
                                            "--blur",
                                            "depth",
                                            "--blur-size",
@@ -291,7 +295,7 @@ TEST_CASE("options: a command line sets every field, and only the fields it name
     expected.method = ssao::AoMethod::seed;
     expected.occlusion = {0.25f, 0.125f, 3};
     expected.sampling = {24, 5, 18446744073709551615u, false};
-    expected.horizon = {3, 12, 1, 7, 0.5f, 6.0f};
+    expected.horizon = {3, 12, 1, 7, 0.5f, 6.0f, 2};
     expected.blur = {ssao::BlurMode::depth, 6, 0.1f, 0.004f};
     CHECK(same_params(o.params, expected));
     CHECK(o.given == kFields);

@@ -32,6 +32,7 @@ std::vector<MethodConfig> method_configs() {
         float plane_tolerance;
         float thickness = 0.0f; // fraction of R, 0 = solid
         float lod = 0.0f;       // coarse fetches from this many pixels, 0 = full resolution
+        int resolution = 1;     // marched once per resolution x resolution pixels
     };
     const float t = BlurParams{}.plane_tolerance;
     const Variant variants[] = {
@@ -57,6 +58,11 @@ std::vector<MethodConfig> method_configs() {
         {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 4.0f},
         {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 8.0f},
         {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 16.0f},
+        {2, 8, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
+        {2, 16, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
+        {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
+        {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 16.0f, 2},
+        {3, 16, 2, BlurMode::plane, 5, t, 0.0f, 16.0f, 2},
     };
     for (const Variant& v : variants) {
         SsaoParams p;
@@ -69,6 +75,7 @@ std::vector<MethodConfig> method_configs() {
         p.blur.plane_tolerance = v.plane_tolerance;
         p.horizon.thickness = v.thickness;
         p.horizon.lod_pixels = v.lod;
+        p.horizon.resolution = v.resolution;
         std::string name = fmt("horizon %dx%d spacing^%d, ", v.slices, v.steps, v.power);
         if (v.blur == BlurMode::none)
             name += "no blur";
@@ -78,6 +85,7 @@ std::vector<MethodConfig> method_configs() {
             name += fmt("%s blur %d", to_string(v.blur), v.blur_size);
         if (v.thickness > 0.0f) name += fmt(", thickness %g R", double(v.thickness));
         if (v.lod > 0.0f) name += fmt(", coarse from %g px", double(v.lod));
+        if (v.resolution > 1) name += fmt(", on %dx%d blocks", v.resolution, v.resolution);
         c.push_back({name, p});
     }
     SsaoParams limit;

@@ -261,6 +261,10 @@ struct GlRenderer::State {
     // fetches), then the AO pass reading it. The uniforms are run_horizon_method's HorizonJob
     // fields, derived in float on the host as there.
     void horizon_passes(const PassIo& in, const Projection& p, const SsaoParams& params) {
+        if (params.horizon.resolution != 1)
+            throw Error("GLSL twin: horizon_resolution " +
+                        std::to_string(params.horizon.resolution) +
+                        " has no shader (the twin marches every pixel: 1 only)");
         const bool coarse = params.horizon.lod_pixels > 0.0f;
         surface_pass(in, p, coarse);
         if (coarse) pyramid_passes(in);

@@ -262,6 +262,9 @@ TEST_CASE("glsl: bad input is a clear error", "[glsl]") {
     p.horizon.slices = 0;
     CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("horizon_slices"));
     p.horizon.slices = 2;
+    p.horizon.resolution = 2; // valid, but the twin has no shader for 2x2 blocks
+    CHECK_THROWS_WITH(r.render(cam, p), Catch::Contains("horizon_resolution 2 has no shader"));
+    p.horizon.resolution = 1;
     p.method = AoMethod::seed;
 
     GBuffer g;

@@ -1,6 +1,7 @@
 // The horizon method's set-up: each pixel's surface as a screen-space plane of inverse eye distance
 // (the plane fetch of the steps, the centre's normal), then tiles of raw AO in parallel.
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "methods.h"
@@ -28,10 +29,37 @@ int padded_rows(int H) {
     return (H + block - 1) / block * block;
 }
 
-// Level l (texels of 2^l x 2^l pixels) from level l - 1: each texel takes the plane of its nearest
-// child (largest rd, the first in row order on a tie; background children never), moved to the
-// texel's centre. A planar surface thus gives the same plane at every level; at a depth edge the
-// nearer surface extends over the coarse texel, which keeps thin occluders from vanishing.
+// A texel of 2x2 children at rows child_row0.. of `src` (child_w x child_h texels): the plane of
+// its nearest child (largest rd, the first in row order on a tie; background children never),
+// moved to the texel's centre, half_child child pixels from each child's. Its slopes are per child
+// pixel times slope_scale. A planar surface thus gives the same plane at every level; at a depth
+// edge the nearer surface extends over the texel, which keeps thin occluders from vanishing.
+inline void nearest_child_texel(const FloatPlane& src, int child_row0, int child_w, int child_h,
+                                int x, int y, float half_child, float slope_scale, float* t) {
+    t[0] = t[1] = t[2] = t[3] = 0.0f;
+    const float* best = nullptr;
+    float dx = 0.0f, dy = 0.0f;
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            const int cx = 2 * x + i, cy = 2 * y + j;
+            if (cx >= child_w || cy >= child_h) continue;
+            const float* c = src.row(child_row0 + cy) + 4 * size_t(cx);
+            if (c[0] > 0.0f && (!best || c[0] > best[0])) {
+                best = c;
+                dx = i == 0 ? half_child : -half_child;
+                dy = j == 0 ? half_child : -half_child;
+            }
+        }
+    if (!best) return;
+    const float rd = (best[0] + best[1] * dx) + best[2] * dy;
+    if (!(rd > 0.0f)) return; // the plane leaves the view before the centre
+    t[0] = rd;
+    t[1] = best[1] * slope_scale;
+    t[2] = best[2] * slope_scale;
+}
+
+// Level l (texels of 2^l x 2^l grid pixels) from level l - 1. Slopes stay per grid pixel, and
+// the parent centre minus a child centre is 2^(l-1) (1/2 - i) for child column (row) i.
 void build_level(FloatPlane& surface, int W, int H, int level, int threads) {
     const int Hp = padded_rows(H);
     const int child_base = 2 * Hp - ((2 * Hp) >> (level - 1));
@@ -39,34 +67,18 @@ void build_level(FloatPlane& surface, int W, int H, int level, int threads) {
     const int child_w = (W + (1 << (level - 1)) - 1) >> (level - 1);
     const int child_h = (H + (1 << (level - 1)) - 1) >> (level - 1);
     const int w = (W + (1 << level) - 1) >> level, h = Hp >> level;
-    // Parent centre minus child centre: 2^(l-1) (1/2 - i) for child column (row) i of the pair.
     const float half_child = float(1 << (level - 1)) * 0.5f;
     parallel_chunks(threads, h, kRowGrain, [&](int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
             float* out = surface.row(base + y);
             for (int x = 0; x < W; ++x) {
                 float* t = out + 4 * size_t(x);
-                t[0] = t[1] = t[2] = t[3] = 0.0f;
-                if (x >= w) continue;
-                const float* best = nullptr;
-                float dx = 0.0f, dy = 0.0f;
-                for (int j = 0; j < 2; ++j)
-                    for (int i = 0; i < 2; ++i) {
-                        const int cx = 2 * x + i, cy = 2 * y + j;
-                        if (cx >= child_w || cy >= child_h) continue;
-                        const float* c = surface.row(child_base + cy) + 4 * size_t(cx);
-                        if (c[0] > 0.0f && (!best || c[0] > best[0])) {
-                            best = c;
-                            dx = i == 0 ? half_child : -half_child;
-                            dy = j == 0 ? half_child : -half_child;
-                        }
-                    }
-                if (!best) continue;
-                const float rd = (best[0] + best[1] * dx) + best[2] * dy;
-                if (!(rd > 0.0f)) continue; // the plane leaves the view before the centre
-                t[0] = rd;
-                t[1] = best[1];
-                t[2] = best[2];
+                if (x >= w) {
+                    t[0] = t[1] = t[2] = t[3] = 0.0f;
+                    continue;
+                }
+                nearest_child_texel(surface, child_base, child_w, child_h, x, y, half_child, 1.0f,
+                                    t);
             }
         }
     });
@@ -96,25 +108,32 @@ int levels_reached(const FloatPlane& eye_distance, float radius_times_half_heigh
     return levels;
 }
 
-void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& ws) {
+namespace {
+
+// The grid the slices are marched on: the image's pixels (scale 1), or its 2x2 blocks (scale 2),
+// each at the block's centre on the plane of its nearest pixel. A grid pixel's centre lies at
+// image position scale (x + 1/2), so its NDC and its pixels per unit scale by 1 / scale.
+struct Grid {
+    int width, height, scale;
+    const float* eye_distance; // stride floats per row
+    size_t stride;
+    const float* ndc_x_inv_p00;
+    const float* ndc_y_inv_p11;
+};
+
+// Level 0 of the surface: every pixel's texel, or the grid's at scale 2 (with its eye distances
+// and NDC per column and row).
+Grid level_zero(const MethodInputs& in, int scale, SsaoWorkspace::HorizonPlanes& ws,
+                FloatPlane& surface_level0_rows) {
     const GBuffer& g = in.gbuffer;
     const Projection& proj = in.projection;
     const int W = g.width(), H = g.height();
-    const bool coarse = in.params.horizon.lod_pixels > 0.0f;
-    const float half_height_p11 = float(H) * proj.p11 * 0.5f;
-    const float inv_lod_pixels = coarse ? 1.0f / in.params.horizon.lod_pixels : 0.0f;
-    const int levels =
-        coarse ? levels_reached(in.view.eye_inv_w, in.params.occlusion.radius * half_height_p11,
-                                inv_lod_pixels, in.threads)
-               : 0;
-    const int Hp = padded_rows(H);
-    FloatPlane& surface = ws.horizon.surface;
-    surface.resize(4 * W,
-                   levels > 0 ? 2 * Hp - (Hp >> levels) : H); // the rows up to level `levels`
-    inverse_eye_distance_plane(g, proj, in.threads, ws.horizon.rd);
-    for_each_slope_row(ws.horizon.rd, in.threads, [&](int y, const float* dx, const float* dy) {
-        const float* rd = ws.horizon.rd.row(y);
-        float* texel = surface.row(y);
+    inverse_eye_distance_plane(g, proj, in.threads, ws.rd);
+    FloatPlane& pixels = scale == 1 ? surface_level0_rows : ws.pixel_surface;
+    if (scale != 1) pixels.resize(4 * W, H);
+    for_each_slope_row(ws.rd, in.threads, [&](int y, const float* dx, const float* dy) {
+        const float* rd = ws.rd.row(y);
+        float* texel = pixels.row(y);
         for (int x = 0; x < W; ++x, texel += 4) {
             texel[0] = rd[x];
             texel[1] = dx[x];
@@ -122,22 +141,159 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
             texel[3] = 0.0f;
         }
     });
-    for (int y = H; y < surface.height(); ++y) // level 0's padding rows: background
-        std::fill(surface.row(y), surface.row(y) + 4 * size_t(W), 0.0f);
-    for (int level = 1; level <= levels; ++level) build_level(surface, W, H, level, in.threads);
+    if (scale == 1) {
+        ws.ndc_y_inv_p11.resize(size_t(H));
+        for (int y = 0; y < H; ++y) { // the seed method's expression (seed_reference.cpp)
+            const float v_tex = (float(y) + 0.5f) / float(H);
+            ws.ndc_y_inv_p11[size_t(y)] = (v_tex * 2.0f - 1.0f) * proj.inv_p11;
+        }
+        return {W,
+                H,
+                1,
+                in.view.eye_inv_w.data(),
+                in.view.eye_inv_w.stride(),
+                in.view.ndc_x_inv_p00.data(),
+                ws.ndc_y_inv_p11.data()};
+    }
+    const int w = (W + 1) / 2, h = (H + 1) / 2;
+    ws.grid_eye_distance.resize(w, h);
+    const float background = eye_w_at_ndc_depth(1.0f, proj.inv_p32, proj.p22_over_p32);
+    parallel_chunks(in.threads, h, kRowGrain, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            float* texel = surface_level0_rows.row(y);
+            float* dist = ws.grid_eye_distance.row(y);
+            for (int x = 0; x < w; ++x, texel += 4) {
+                // Slopes per grid pixel: twice those per image pixel (exact).
+                nearest_child_texel(pixels, 0, W, H, x, y, 0.5f, 2.0f, texel);
+                dist[x] = texel[0] > 0.0f ? 1.0f / texel[0] : background;
+            }
+            for (size_t x = size_t(w); x < ws.grid_eye_distance.stride(); ++x) dist[x] = 1.0f;
+        }
+    });
+    const size_t stride = ws.grid_eye_distance.stride();
+    ws.ndc_x_inv_p00.resize(stride);
+    for (size_t x = 0; x < stride; ++x) {
+        const float u = float(2 * x + 1) / float(W);
+        ws.ndc_x_inv_p00[x] = (u * 2.0f - 1.0f) * proj.inv_p00;
+    }
+    ws.ndc_y_inv_p11.resize(size_t(h));
+    for (int y = 0; y < h; ++y) {
+        const float v = float(2 * y + 1) / float(H);
+        ws.ndc_y_inv_p11[size_t(y)] = (v * 2.0f - 1.0f) * proj.inv_p11;
+    }
+    return {w,
+            h,
+            2,
+            ws.grid_eye_distance.data(),
+            stride,
+            ws.ndc_x_inv_p00.data(),
+            ws.ndc_y_inv_p11.data()};
+}
+
+// A 2x2-block grid's AO spread to the image's pixels. A foreground pixel mixes the four grid
+// pixels around its centre with bilinear weights ((3/4 or 1/4) per axis: grid centres lie at odd
+// image positions), keeping those whose plane predicts the pixel's rd within kSpreadTolerance of
+// it (so neither depth edges nor creases are crossed); where none does, it takes the one that
+// predicts it best. Scalar, the same code on every path. (ssao_report methods, 3 x 16 on 2x2
+// blocks at 1280x720: tolerances 0.0005 to 0.002 are within 0.0004 RMSE of each other on every
+// mesh; 0.03 and no test at all cost up to 0.003 on the Cornell box, whose walls meet at creases.)
+constexpr float kSpreadTolerance = 0.002f;
+void spread_blocks(const FloatPlane& grid_ao, const FloatPlane& surface, const FloatPlane& rd,
+                   int threads, FloatPlane& out) {
+    const int W = rd.width(), H = rd.height(), w = grid_ao.width(), h = grid_ao.height();
+    parallel_chunks(threads, H, kRowGrain, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            const float* r = rd.row(y);
+            float* o = out.row(y);
+            const int gy0 = (y - 1) >> 1; // floor((y - 1) / 2): the grid row below the centre
+            const float wy0 = (y & 1) ? 0.75f : 0.25f;
+            const int rows[2] = {std::max(gy0, 0), std::min(gy0 + 1, h - 1)};
+            // The pixel's centre from each grid centre, in grid pixels: (y + 1/2 - (2 gy + 1)) / 2.
+            const float oy[2] = {(float(y) - float(2 * rows[0]) - 0.5f) * 0.5f,
+                                 (float(y) - float(2 * rows[1]) - 0.5f) * 0.5f};
+            const float wy[2] = {wy0, 1.0f - wy0};
+            for (int x = 0; x < W; ++x) {
+                const float centre = r[x];
+                if (!(centre > 0.0f)) {
+                    o[x] = 1.0f;
+                    continue;
+                }
+                const int gx0 = (x - 1) >> 1;
+                const float wx0 = (x & 1) ? 0.75f : 0.25f;
+                const int cols[2] = {std::max(gx0, 0), std::min(gx0 + 1, w - 1)};
+                const float ox[2] = {(float(x) - float(2 * cols[0]) - 0.5f) * 0.5f,
+                                     (float(x) - float(2 * cols[1]) - 0.5f) * 0.5f};
+                const float wx[2] = {wx0, 1.0f - wx0};
+                const float limit = kSpreadTolerance * centre;
+                float sum = 0.0f, weight = 0.0f, best_error = 0.0f, best_ao = 1.0f;
+                bool have_best = false;
+                for (int j = 0; j < 2; ++j)
+                    for (int i = 0; i < 2; ++i) {
+                        const float* t = surface.row(rows[j]) + 4 * size_t(cols[i]);
+                        if (!(t[0] > 0.0f)) continue;
+                        const float predicted = (t[0] + t[1] * ox[i]) + t[2] * oy[j];
+                        const float error = std::fabs(predicted - centre);
+                        const float ao = grid_ao.row(rows[j])[cols[i]];
+                        if (error <= limit) {
+                            sum = sum + (wx[i] * wy[j]) * ao;
+                            weight = weight + wx[i] * wy[j];
+                        }
+                        if (!have_best || error < best_error) {
+                            have_best = true;
+                            best_error = error;
+                            best_ao = ao;
+                        }
+                    }
+                o[x] = weight > 0.0f ? sum / weight : best_ao;
+            }
+            for (size_t x = size_t(W); x < out.stride(); ++x) o[x] = 1.0f;
+        }
+    });
+}
+
+} // namespace
+
+void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& ws) {
+    const GBuffer& g = in.gbuffer;
+    const Projection& proj = in.projection;
+    const int W = g.width(), H = g.height();
+    const int scale = in.params.horizon.resolution;
+    const int w = (W + scale - 1) / scale, h = (H + scale - 1) / scale;
+    const bool coarse = in.params.horizon.lod_pixels > 0.0f;
+    // Pixels per unit at distance 1 on the grid: W P00 / 2 and H P11 / 2 over the scale (a power
+    // of two, exact).
+    const float grid_scale = 1.0f / float(scale);
+    const float half_width_p00 = float(W) * proj.p00 * 0.5f * grid_scale;
+    const float half_height_p11 = float(H) * proj.p11 * 0.5f * grid_scale;
+    // Coarse fetches from lod_pixels image pixels: lod_pixels / scale grid pixels.
+    const float inv_lod_pixels = coarse ? float(scale) / in.params.horizon.lod_pixels : 0.0f;
+    const int Hp = padded_rows(h);
+    FloatPlane& surface = ws.horizon.surface;
+    // Sized before the levels are known (they need the grid's eye distances): every level.
+    surface.resize(4 * w, coarse ? 2 * Hp - (Hp >> HorizonJob::kMaxLod) : h);
+    const Grid grid = level_zero(in, scale, ws.horizon, surface);
+    const FloatPlane& eye = scale == 1 ? in.view.eye_inv_w : ws.horizon.grid_eye_distance;
+    const int levels = coarse ? levels_reached(eye, in.params.occlusion.radius * half_height_p11,
+                                               inv_lod_pixels, in.threads)
+                              : 0;
+    for (int y = h; y < (levels > 0 ? Hp : h); ++y) // level 0's padding rows: background
+        std::fill(surface.row(y), surface.row(y) + 4 * size_t(w), 0.0f);
+    for (int level = 1; level <= levels; ++level) build_level(surface, w, h, level, in.threads);
 
     const OcclusionParams& op = in.params.occlusion;
     const HorizonSampling& hp = in.params.horizon;
-    out.resize(W, H);
+    FloatPlane& grid_out = scale == 1 ? out : ws.horizon.grid_ao;
+    grid_out.resize(w, h);
     HorizonJob j;
-    j.stride = g.depth.stride();
-    j.width = W;
-    j.height = H;
-    j.eye_inv_w = in.view.eye_inv_w.data();
-    j.ndc_x_inv_p00 = in.view.ndc_x_inv_p00.data();
+    j.stride = grid.stride;
+    j.width = w;
+    j.height = h;
+    j.eye_inv_w = grid.eye_distance;
+    j.ndc_x_inv_p00 = grid.ndc_x_inv_p00;
+    j.ndc_y_inv_p11 = grid.ndc_y_inv_p11;
     j.surface = surface.data();
     j.surface_stride = surface.stride() / 4;
-    j.out = out.data();
+    j.out = grid_out.data();
     j.slices = hp.slices;
     j.steps = hp.steps;
     j.inv_steps = 1.0f / float(hp.steps);
@@ -145,10 +301,11 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     j.seed = uint32_t(hp.seed) ^ uint32_t(hp.seed >> 32);
     j.inv_p00 = proj.inv_p00;
     j.inv_p11 = proj.inv_p11;
-    j.half_width_p00 = float(W) * proj.p00 * 0.5f;
+    j.half_width_p00 = half_width_p00;
     j.half_height_p11 = half_height_p11;
-    j.two_over_width = 2.0f / float(W);
-    j.two_over_height = 2.0f / float(H);
+    // NDC = image position 2 / W - 1 = grid position 2 scale / W - 1.
+    j.two_over_width = 2.0f * float(scale) / float(W);
+    j.two_over_height = 2.0f * float(scale) / float(H);
     j.radius = op.radius;
     j.inv_radius = 1.0f / op.radius;
     j.bias_eye = op.bias * op.radius;
@@ -159,13 +316,16 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     for (int l = 0; l <= HorizonJob::kMaxLod; ++l)
         j.lod_base_row[l] = float(2 * Hp - ((2 * Hp) >> l));
     const HorizonRowsFn rows = in.path.horizon_rows;
-    const std::vector<TileRect> tiles = morton_tiles(W, H, kTileWidth, kTileHeight);
+    const std::vector<TileRect> tiles = morton_tiles(w, h, kTileWidth, kTileHeight);
     parallel_chunks(in.threads, int(tiles.size()), 1, [&](int t0, int t1) {
         for (int t = t0; t < t1; ++t) {
             const TileRect& r = tiles[size_t(t)];
             rows(j, r.x0, r.x1, r.y0, r.y1);
         }
     });
+    if (scale == 1) return;
+    out.resize(W, H);
+    spread_blocks(grid_out, surface, ws.horizon.rd, in.threads, out);
 }
 
 } // namespace ssao::detail

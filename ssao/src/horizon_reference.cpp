@@ -82,8 +82,7 @@ float ambient_occlusion(const HorizonJob& j, int x, int y) {
     // pixel's screen-space plane: with rd = 1 / distance = n . r(q) / c along the view ray r(q) of
     // window point q, the steps of rd per pixel are n_x 2 / (W P00) and n_y 2 / (H P11) over c.
     const float dist = j.eye_inv_w[at];
-    const float v_tex = (float(y) + 0.5f) / float(j.height);
-    const float ndc_y_inv_p11 = (v_tex * 2.0f - 1.0f) * j.inv_p11;
+    const float ndc_y_inv_p11 = j.ndc_y_inv_p11[y];
     const float ndc_x_inv_p00 = j.ndc_x_inv_p00[x];
     const Vec3 p = {ndc_x_inv_p00 * dist, ndc_y_inv_p11 * dist, -dist};
     Vec3 n;

@@ -236,8 +236,7 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
     if (!L::any(foreground)) return one;
 
     const F dist = L::load(j.eye_inv_w + at);
-    const float v_tex = (float(y) + 0.5f) / float(j.height);
-    const float ndc_y_inv_p11 = (v_tex * 2.0f - 1.0f) * j.inv_p11;
+    const float ndc_y_inv_p11 = j.ndc_y_inv_p11[y];
     const F ndc_x_inv_p00 = L::load(j.ndc_x_inv_p00 + size_t(x0));
     const Vec3 p = {L::mul(ndc_x_inv_p00, dist), L::mul(L::set1(ndc_y_inv_p11), dist),
                     L::neg(dist)};

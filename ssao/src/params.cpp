@@ -47,6 +47,8 @@ void validate(const SsaoParams& p) {
     if (!std::isfinite(h.lod_pixels) ||
         !(h.lod_pixels == 0.0f || (h.lod_pixels >= 1.0f && h.lod_pixels <= 4096.0f)))
         bad("horizon_lod_pixels", text(h.lod_pixels), "0 or 1..4096");
+    if (h.resolution < 1 || h.resolution > 2)
+        bad("horizon_resolution", text(h.resolution), "1 (every pixel) or 2 (2x2 blocks)");
     const BlurParams& b = p.blur;
     if (b.mode != BlurMode::none && b.mode != BlurMode::box && b.mode != BlurMode::depth &&
         b.mode != BlurMode::plane)

@@ -51,6 +51,7 @@ struct HorizonJob {
     int width, height;
     const float* eye_inv_w;     // eye distance -z per pixel (ViewSpace::eye_inv_w)
     const float* ndc_x_inv_p00; // per column (ViewSpace::ndc_x_inv_p00)
+    const float* ndc_y_inv_p11; // per row, the same for rows
     // Each pixel's surface as a screen-space plane, one 16-byte texel per pixel at
     // surface + 4 (y surface_stride + x): rd = 1 / eye distance at the texel centre
     // (inv_eye_distance_at_ndc_depth of its depth, 0 for background), its steps per pixel in x

@@ -76,12 +76,12 @@ SsaoParams pin(int samples, float radius, float bias, int falloff_power, int noi
 // defaults (it is not read).
 SsaoParams pin_horizon(int slices, int steps, int spacing_power, uint64_t seed, float radius,
                        float bias, int falloff_power, int blur_size, float blur_depth_tolerance,
-                       float blur_plane_tolerance, float thickness = 0.0f,
-                       float lod_pixels = 0.0f) {
+                       float blur_plane_tolerance, float thickness = 0.0f, float lod_pixels = 0.0f,
+                       int resolution = 1) {
     SsaoParams p;
     auto& [p_method, p_occlusion, p_sampling, p_horizon, p_blur] = p;
     auto& [p_radius, p_bias, p_falloff] = p_occlusion;
-    auto& [p_slices, p_steps, p_spacing, p_seed, p_thickness, p_lod] = p_horizon;
+    auto& [p_slices, p_steps, p_spacing, p_seed, p_thickness, p_lod, p_resolution] = p_horizon;
     auto& [p_blur_mode, p_blur_size, p_tolerance, p_plane_tolerance] = p_blur;
     p_method = AoMethod::horizon;
     p_sampling = SeedSampling{}; // read by the seed method only
@@ -94,6 +94,7 @@ SsaoParams pin_horizon(int slices, int steps, int spacing_power, uint64_t seed, 
     p_seed = seed;
     p_thickness = thickness;
     p_lod = lod_pixels;
+    p_resolution = resolution;
     p_blur_mode = BlurMode::box;
     p_blur_size = blur_size;
     p_tolerance = blur_depth_tolerance;
@@ -136,6 +137,10 @@ const std::vector<Case>& all_cases() {
         // Coarse fetches from 4 pixels on (levels 1..5 all reached at this radius).
         {"horizon_lod_sponza", "shared/meshes/sponza.view", 480, 270,
          pin_horizon(3, 10, 2, 4, 2.0f, 0.02f, 1, 3, 0.05f, 0.003f, 0.0f, 4.0f), true},
+        // Slices marched on 2x2 blocks, an odd size (a grid of 201 x 113 with a half block at
+        // the right and top), coarse fetches from 8 pixels.
+        {"horizon_blocks_ogre", "shared/meshes/ogre.view", 401, 225,
+         pin_horizon(3, 8, 2, 6, 3.0f, 0.02f, 1, 3, 0.05f, 0.003f, 0.0f, 8.0f, 2), true},
     };
     return cases;
 }
@@ -166,7 +171,10 @@ std::string params_text(const SsaoParams& p) {
                       double(p.occlusion.bias), p.occlusion.falloff_power, p.blur.size,
                       double(p.blur.depth_tolerance), double(p.blur.plane_tolerance),
                       double(p.horizon.thickness), double(p.horizon.lod_pixels));
-        return buf;
+        std::string text = buf;
+        if (p.horizon.resolution != 1)
+            text += " resolution=" + std::to_string(p.horizon.resolution);
+        return text;
     }
     std::snprintf(buf, sizeof buf,
                   "samples=%d radius=%.9g bias=%.9g falloff_power=%d noise_size=%d seed=%llu "

@@ -170,6 +170,10 @@ std::vector<AoOption> make_table() {
                            "(level l from P 2^(l-1), up to 32x32 pixels), 0 = full resolution",
                            Bounds<float>{0.0f, 4096.0f},
                            [](P& p) -> float& { return p.horizon.lod_pixels; }));
+    t.push_back(number_row("--horizon-resolution", "horizon_resolution", kHorizon, "N",
+                           "slices marched once per N x N pixels: 1 every pixel, 2 once per 2x2 "
+                           "block, spread to its pixels by their planes",
+                           Bounds<int>{1, 2}, [](P& p) -> int& { return p.horizon.resolution; }));
     // The blur.
     t.push_back(choice_row("--blur", "blur", kBlur, "MODE", "blur after AO", kBlurModes,
                            &parse_blur_mode, [](P& p) -> BlurMode& { return p.blur.mode; }));

@@ -60,6 +60,10 @@ struct HorizonSampling {
     // carries the plane of the nearest of its four children, so planes are fetched exactly at any
     // level. 0: every step fetches the full-resolution surface.
     float lod_pixels = 0.0f;
+    // The grid the slices are marched on, 1 or 2: 2 runs them once per 2x2 block of pixels, at the
+    // block's centre on the surface of its nearest pixel, and spreads the result to the block's
+    // pixels by their planes (a quarter of the steps). 1: once per pixel.
+    int resolution = 1;
 };
 
 struct BlurParams {

@@ -26,11 +26,15 @@ struct SsaoWorkspace {
     ViewSpace view;                     // the pre-pass
     FloatPlane eye_distance, blur_tmp;  // the blurs'
     std::vector<float> seed_noise_rows; // the seed method's noise tile repeated along a row
-    // The horizon method's surface texels (inverse eye distance and its slopes per pixel, 4 floats
-    // each: a plane 4 W wide) and the inverse eye distances they are made from; allocated only
-    // when the method runs.
+    // The horizon method's surface texels (inverse eye distance and its slopes per grid pixel, 4
+    // floats each: a plane 4 w wide), the inverse eye distances they are made from, and the NDC
+    // of the grid's rows; at half resolution also the pixels' texels, the grid's eye distances,
+    // its NDC per column and its AO. Allocated only when the method runs.
     struct HorizonPlanes {
         FloatPlane surface, rd;
+        std::vector<float> ndc_y_inv_p11;
+        FloatPlane pixel_surface, grid_eye_distance, grid_ao;
+        std::vector<float> ndc_x_inv_p00;
     } horizon;
     // The plane-aware blur's inverse eye distance and its slopes per pixel.
     struct PlaneBlurPlanes {

@@ -64,8 +64,8 @@ bool has_temp_files(const fs::path& dir) {
     return false;
 }
 
-const char* const kOutputs[] = {".depth.exr",  ".normal.exr", ".ao_raw.exr",
-                                ".ao.exr",     ".ao.png",     ".shaded.png"};
+const char* const kOutputs[] = {".depth.exr", ".normal.exr", ".ao_raw.exr",
+                                ".ao.exr",    ".ao.png",     ".shaded.png"};
 
 const std::string kCamera = "eye = 1 2 3\ntarget = 0 0 0\nup = 0 1 0\nfovy_deg = 50\nnear = 0.1\n"
                             "far = 20\nwidth = 8\nheight = 6\n";
@@ -75,8 +75,8 @@ const std::string kCamera = "eye = 1 2 3\ntarget = 0 0 0\nup = 0 1 0\nfovy_deg =
 ssao::test::ProcessResult ssao_tool(const fs::path& dir, const std::vector<std::string>& args) {
     const fs::path tool = ssao::test::tool_path();
     REQUIRE(fs::exists(tool)); // build the ssao_cli target (tests/hard_cases adds the dependency)
-    return ssao::test::run_process(tool, args, dir, dir.parent_path() / (dir.filename().string() + ".log"),
-                                   120);
+    return ssao::test::run_process(tool, args, dir,
+                                   dir.parent_path() / (dir.filename().string() + ".log"), 120);
 }
 
 // A refused input: exit status 1 (ssao::Error), no crash (signal), no internal error (3), no
@@ -145,7 +145,8 @@ TEST_CASE("tool: scene paths that are not readable files", "[bad_input][tool]") 
 // ---------------------------------------------------------------------------------------------
 // The tool: broken meshes behind a view file
 
-TEST_CASE("tool: every kind of broken mesh file is refused with file and line", "[bad_input][tool]") {
+TEST_CASE("tool: every kind of broken mesh file is refused with file and line",
+          "[bad_input][tool]") {
     const fs::path dir = fresh_dir("meshes");
     const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
     const std::string ply_head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
@@ -167,21 +168,27 @@ TEST_CASE("tool: every kind of broken mesh file is refused with file and line", 
         {"inf.obj", "v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n", {"inf.obj:2:", "not a finite"}},
         {"empty.obj", "# nothing\n", {"empty.obj", "no faces"}},
         {"garbage.obj", garbage, {"garbage.obj", "NUL byte"}},
-        {"huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1099511627776\n"
-                     "property float x\nproperty float y\nproperty float z\nend_header\n",
+        {"huge.ply",
+         "ply\nformat binary_little_endian 1.0\nelement vertex 1099511627776\n"
+         "property float x\nproperty float y\nproperty float z\nend_header\n",
          {"huge.ply", "1099511627776"}},
-        {"count.ply", ply_head.substr(0, ply_head.find("element face")) + "element face 2\n" +
-                          ply_head.substr(ply_head.find("property list")) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+        {"count.ply",
+         ply_head.substr(0, ply_head.find("element face")) + "element face 2\n" +
+             ply_head.substr(ply_head.find("property list")) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
          {"count.ply", "unexpected end of file"}},
         {"negative.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", {"negative.ply:13:", "-1"}},
         {"nan.ply", ply_head + "0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n", {"nan.ply", "vertex 1"}},
         {"garbage.ply", "ply\n" + garbage, {"garbage.ply"}},
-        {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", {"range.off:6:", "out of range"}},
+        {"range.off",
+         "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+         {"range.off:6:", "out of range"}},
         {"negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", {"negative.off:6:"}},
         {"empty.off", "OFF\n0 0 0\n", {"empty.off", "no faces"}},
         {"counts.off", "OFF\n3 5 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", {"counts.off"}},
         {"garbage.stl", garbage, {"garbage.stl", "not an STL file"}},
-        {"nan.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 nan 0\n", {"nan.stl:4:", "not finite"}},
+        {"nan.stl",
+         "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 nan 0\n",
+         {"nan.stl:4:", "not finite"}},
         {"zero.stl", std::string(80, ' ') + std::string(4, '\0'), {"zero.stl", "no faces"}},
     };
     for (const Bad& b : cases) {
@@ -198,7 +205,8 @@ TEST_CASE("tool: every kind of broken mesh file is refused with file and line", 
     view_for(dir, "folder.view", "folder.obj");
     check_refused(dir, {"render", "folder.view"}, {"folder.view:1:", "folder.obj", "directory"});
     view_for(dir, "missing.view", "missing.obj");
-    check_refused(dir, {"render", "missing.view"}, {"missing.view:1:", "missing.obj", "no such file"});
+    check_refused(dir, {"render", "missing.view"},
+                  {"missing.view:1:", "missing.obj", "no such file"});
     put(dir / "plain.txt", "x");
     view_for(dir, "through.view", "plain.txt/mesh.obj");
     check_refused(dir, {"render", "through.view"}, {"through.view:1:", "plain.txt/mesh.obj"});
@@ -206,7 +214,8 @@ TEST_CASE("tool: every kind of broken mesh file is refused with file and line", 
     check_refused(dir, {"render", "dev.view"}, {"dev.view:1:", "/dev/zero.obj"});
 }
 
-TEST_CASE("tool: NaN and zero normals in a mesh file are repaired, not fatal", "[bad_input][tool]") {
+TEST_CASE("tool: NaN and zero normals in a mesh file are repaired, not fatal",
+          "[bad_input][tool]") {
     const fs::path dir = fresh_dir("normals");
     put(dir / "n.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn nan 0 1\nvn 0 0 0\nvn 0 0 inf\n"
                        "f 1//1 2//2 3//3\n");
@@ -268,7 +277,9 @@ TEST_CASE("tool: bad view and scene files name the file and line", "[bad_input][
         {"unknown.scene", kCamera + mesh + "colour = red\n", {"unknown.scene:10:", "unknown key"}},
         {"no_mesh.scene", kCamera, {"no_mesh.scene", "no 'mesh' entry"}},
         {"scale0.scene", kCamera + mesh + "scale = 0\n", {"scale0.scene:10:", "scale"}},
-        {"translate_nan.scene", kCamera + mesh + "translate = 0 nan 0\n", {"translate_nan.scene:10:"}},
+        {"translate_nan.scene",
+         kCamera + mesh + "translate = 0 nan 0\n",
+         {"translate_nan.scene:10:"}},
         {"builtin.scene", kCamera + "mesh = builtin:teapot\n", {"builtin.scene:9:", "teapot"}},
     };
     for (const Bad& b : cases) {
@@ -330,7 +341,8 @@ TEST_CASE("tool: bad command-line values name the option", "[bad_input][tool]") 
 // ---------------------------------------------------------------------------------------------
 // The tool: what it writes
 
-TEST_CASE("tool: writes only PREFIX.*, atomically, and leaves no temporary files", "[bad_input][tool]") {
+TEST_CASE("tool: writes only PREFIX.*, atomically, and leaves no temporary files",
+          "[bad_input][tool]") {
     const fs::path dir = fresh_dir("outputs");
     put(dir / "scene.view", "mesh = builtin:sphere\n" + kCamera);
     fs::create_directories(dir / "out");
@@ -408,7 +420,8 @@ TEST_CASE("tool: writes only PREFIX.*, atomically, and leaves no temporary files
 // ---------------------------------------------------------------------------------------------
 // Loaders: file-system cases not in test_scenes.cpp
 
-TEST_CASE("load_mesh and load_scene: paths through files, links, FIFOs and devices", "[bad_input][scenes]") {
+TEST_CASE("load_mesh and load_scene: paths through files, links, FIFOs and devices",
+          "[bad_input][scenes]") {
     const fs::path dir = fresh_dir("fs");
     put(dir / "plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     const auto error_of = [](auto&& f) -> std::string {
@@ -419,10 +432,14 @@ TEST_CASE("load_mesh and load_scene: paths through files, links, FIFOs and devic
         }
         return "(no error)";
     };
-    const auto mesh_error = [&](const fs::path& p) { return error_of([&] { ssao::load_mesh(p); }); };
-    CHECK_THAT(mesh_error(dir / "plain.obj" / "x.obj"), Contains((dir / "plain.obj" / "x.obj").string()));
+    const auto mesh_error = [&](const fs::path& p) {
+        return error_of([&] { ssao::load_mesh(p); });
+    };
+    CHECK_THAT(mesh_error(dir / "plain.obj" / "x.obj"),
+               Contains((dir / "plain.obj" / "x.obj").string()));
     fs::create_symlink("nowhere.obj", dir / "dangling.obj");
-    CHECK_THAT(mesh_error(dir / "dangling.obj"), Contains("dangling.obj") && Contains("no such file"));
+    CHECK_THAT(mesh_error(dir / "dangling.obj"),
+               Contains("dangling.obj") && Contains("no such file"));
     fs::create_symlink("loop.obj", dir / "loop.obj");
     CHECK_THAT(mesh_error(dir / "loop.obj"), Contains("loop.obj"));
     REQUIRE(::mkfifo((dir / "fifo.obj").c_str(), 0644) == 0);
@@ -434,7 +451,8 @@ TEST_CASE("load_mesh and load_scene: paths through files, links, FIFOs and devic
     fs::create_symlink("plain.obj", dir / "link.obj");
     CHECK(ssao::load_mesh(dir / "link.obj").triangle_count() == 1);
     // /proc files report size 0: refused as empty, not read forever.
-    CHECK_THAT(error_of([] { ssao::load_scene("/proc/self/status.view"); }), Contains("status.view"));
+    CHECK_THAT(error_of([] { ssao::load_scene("/proc/self/status.view"); }),
+               Contains("status.view"));
 }
 
 TEST_CASE("load_mesh: empty, overflowing and garbage-after-header files of every format",
@@ -463,9 +481,10 @@ TEST_CASE("load_mesh: empty, overflowing and garbage-after-header files of every
         {"garbage.obj", garbage, "garbage.obj"},
         {"garbage_solid.stl", "solid x\n" + garbage, "garbage_solid.stl"},
         {"zero.stl", std::string(80, ' ') + std::string(4, '\0'), "no faces"},
-        {"inf.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                    "end_header\n0 0 0\n1e39 0 0\n0 1 0\n3 0 1 2\n",
+        {"inf.ply",
+         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+         "end_header\n0 0 0\n1e39 0 0\n0 1 0\n3 0 1 2\n",
          "not finite"},
         {"inf.off", "OFF\n3 1 0\n0 0 0\n1 -inf 0\n0 1 0\n3 0 1 2\n", "not finite"},
         {"double_overflow.ply",
@@ -474,9 +493,10 @@ TEST_CASE("load_mesh: empty, overflowing and garbage-after-header files of every
          "end_header\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n",
          "not finite"},
         {"negative_count.off", "OFF\n-3 1 0\n", "negative_count.off:2:"},
-        {"list_float.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                           "property float z\nelement face 1\nproperty list uchar float vertex_indices\n"
-                           "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+        {"list_float.ply",
+         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 1\nproperty list uchar float vertex_indices\n"
+         "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
          "list_float.ply"},
     };
     for (const Bad& b : cases) {
@@ -544,7 +564,8 @@ TEST_CASE("API: rasterize, make_projection, compute_ao and blur_ao refuse bad in
     mismatched.nx = FloatPlane(4, 4);
     CHECK_THROWS_WITH(compute_ao(mismatched, proj, p, SimdPath::scalar, 1), Contains("normal"));
     const GBuffer good = rasterize(m, I, I, rp);
-    CHECK_THROWS_WITH(blur_ao(FloatPlane(3, 3), good, proj, p, SimdPath::scalar, 1), Contains("sizes"));
+    CHECK_THROWS_WITH(blur_ao(FloatPlane(3, 3), good, proj, p, SimdPath::scalar, 1),
+                      Contains("sizes"));
     for (int k = 0; k < 5; ++k) {
         SsaoParams bad;
         if (k == 0) bad.occlusion.bias = 1.0f;
@@ -593,7 +614,8 @@ void replay(const std::string& target, std::string (*one_input)(const uint8_t*, 
             const std::string bytes = read(f);
             INFO(f.string());
             std::string problem;
-            CHECK_NOTHROW(problem = one_input(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
+            CHECK_NOTHROW(
+                problem = one_input(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
             CHECK(problem == "");
             ++n;
         }

@@ -248,11 +248,11 @@ int run_radius(const Options& opt) {
                     const reference::ErrorStats er = reference::compare_foreground(fr.ao, rt, g);
                     md += fmt("| %.3g | %.4g | %d | %s | %.2f | %.4f | %.4f | %.4f | %.4f | %+.4f "
                               "| %.2f |\n",
-                              f, double(base.occlusion.radius), n, to_string(b), sm + bm, occ, ec.rmse,
-                              er.rmse, er.p99, er.bias, occ > 0 ? er.rmse / occ : 0.0);
+                              f, double(base.occlusion.radius), n, to_string(b), sm + bm, occ,
+                              ec.rmse, er.rmse, er.p99, er.bias, occ > 0 ? er.rmse / occ : 0.0);
                     csv += fmt("%s,%g,%g,%d,%s,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
-                               name.c_str(), f, double(base.occlusion.radius), n, to_string(b), sm, bm, occ,
-                               ec.rmse, ec.p99, er.rmse, er.mae, er.p99, er.bias);
+                               name.c_str(), f, double(base.occlusion.radius), n, to_string(b), sm,
+                               bm, occ, ec.rmse, ec.p99, er.rmse, er.mae, er.p99, er.bias);
                     progress("%s f=%g %d samples %s: %.2f ms, grain %.4f, accuracy %.4f",
                              name.c_str(), f, n, to_string(b), sm + bm, ec.rmse, er.rmse);
                 }

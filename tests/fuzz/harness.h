@@ -36,7 +36,7 @@ namespace ssao::fuzz {
 // rest of the file system, inputs of those two kinds that contain '/' or '\' are skipped, and the
 // folder holds small valid meshes m.obj, m.ply, m.off and m.stl for them to name.
 
-inline const char* const kLoaderExtensions[] = {".obj", ".ply", ".off",  ".stl",
+inline const char* const kLoaderExtensions[] = {".obj",  ".ply",   ".off", ".stl",
                                                 ".view", ".scene", ".OBJ", ".Ply"};
 constexpr size_t kLoaderKinds = sizeof(kLoaderExtensions) / sizeof(kLoaderExtensions[0]);
 

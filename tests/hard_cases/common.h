@@ -17,19 +17,19 @@
 #include <glm/glm.hpp>
 
 #include "ssao/ao/pipeline.h"
+#include "ssao/core/det_math.h"
 #include "ssao/core/random.h"
 #include "ssao/raster/rasterizer.h"
 #include "ssao/scenes/camera.h"
 #include "ssao/scenes/scene.h"
-#include "ssao/core/det_math.h"
 
 namespace ssao::hard {
 
 // One measured figure and the bound it must respect.
 struct Check {
-    std::string what;  // "max depth error (float ulps)"
-    double value = 0;  // measured
-    std::string op;    // "<=", ">=", "==", "<"
+    std::string what; // "max depth error (float ulps)"
+    double value = 0; // measured
+    std::string op;   // "<=", ">=", "==", "<"
     double bound = 0;
     bool ok() const {
         if (op == "<=") return value <= bound;
@@ -44,7 +44,7 @@ struct Case {
     std::string id;    // also the Catch2 test name suffix
     std::string group; // Geometry, Depth precision, SSAO, Sizes
     std::string title;
-    std::string risk;  // what could go wrong
+    std::string risk; // what could go wrong
     std::vector<Check> checks;
     std::string details; // markdown: tables of per-setting figures, notes
     double seconds = 0;  // wall time of the measurement (set by the runner)
@@ -174,9 +174,10 @@ inline Mesh subdivided_box(int n) {
         glm::dvec3 corner, du, dv;
     };
     // du x dv points outwards.
-    const Face faces[6] = {{{h, -h, -h}, {0, 1, 0}, {0, 0, 1}},  {{-h, -h, -h}, {0, 0, 1}, {0, 1, 0}},
-                           {{-h, h, -h}, {0, 0, 1}, {1, 0, 0}},  {{-h, -h, -h}, {1, 0, 0}, {0, 0, 1}},
-                           {{-h, -h, h}, {1, 0, 0}, {0, 1, 0}},  {{-h, -h, -h}, {0, 1, 0}, {1, 0, 0}}};
+    const Face faces[6] = {
+        {{h, -h, -h}, {0, 1, 0}, {0, 0, 1}}, {{-h, -h, -h}, {0, 0, 1}, {0, 1, 0}},
+        {{-h, h, -h}, {0, 0, 1}, {1, 0, 0}}, {{-h, -h, -h}, {1, 0, 0}, {0, 0, 1}},
+        {{-h, -h, h}, {1, 0, 0}, {0, 1, 0}}, {{-h, -h, -h}, {0, 1, 0}, {1, 0, 0}}};
     for (const Face& f : faces) {
         Mesh g = grid_quad(f.corner, f.du, f.dv, n);
         append_mesh(m, g);

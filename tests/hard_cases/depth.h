@@ -18,8 +18,8 @@ inline Camera depth_camera(double ratio, int w = 2, int h = 2) {
 inline float rendered_depth(const Camera& cam, float t) {
     const float s = 4.0f * t;
     const Mesh m = quad({-s, -s, -t}, {s, -s, -t}, {s, s, -t}, {-s, s, -t});
-    const GBuffer g =
-        rasterize(m, view_matrix(cam), projection_matrix(cam), raster_params(cam.width, cam.height));
+    const GBuffer g = rasterize(m, view_matrix(cam), projection_matrix(cam),
+                                raster_params(cam.width, cam.height));
     return g.depth.at(0, 0);
 }
 
@@ -97,8 +97,8 @@ inline Case depth_reconstruction() {
         // Prediction for the storage alone: half a float step of depth near 1 is 2^-25, which
         // is a relative eye-depth error of 2^-25 t (f - n) / (f n) ~ 2^-25 t / n.
         const double predicted_far = 0x1p-25 * (r - 1);
-        rows.push_back({fmt(r), fmt(at_10n), fmt(at_mid), fmt(at_half), fmt(worst_exact), fmt(worst),
-                        fmt(predicted_far)});
+        rows.push_back({fmt(r), fmt(at_10n), fmt(at_mid), fmt(at_half), fmt(worst_exact),
+                        fmt(worst), fmt(predicted_far)});
         c.check("f/n " + fmt(r) + ": max relative eye-position error (SSAO's reconstruction)",
                 worst, "<=", 0x1p-22 * r);
         if (r == 1e7)
@@ -111,7 +111,8 @@ inline Case depth_reconstruction() {
         "log-spaced eye depths is rasterized (so the stored value is the rasterizer's) and the "
         "eye-space position of the pixel is reconstructed as compute_ao does (float); "
         "relative error |p' - p| / |p|. The exact inverse (double, from the stored float) "
-        "gives the storage error alone, as a relative eye-depth error |t' - t| / t. The bound asserted is 2^-22 x ratio (about "
+        "gives the storage error alone, as a relative eye-depth error |t' - t| / t. The bound "
+        "asserted is 2^-22 x ratio (about "
         "4x the prediction 2^-25 (f/n - 1) for storage alone at the far plane: the float "
         "reconstruction adds about as much again).\n" +
         table({"far/near", "SSAO at 10 n", "SSAO at sqrt(n f)", "SSAO at f/2",
@@ -136,13 +137,15 @@ inline Case depth_precision_ao() {
         const double far = kNear * r;
         for (const double frac : {0.1, 0.5}) {
             const double D = far * frac; // distance to the plane's centre
-            const Camera cam = camera({0, 0, float(D)}, {0, 0, 0}, 60, float(kNear), float(far), W, H);
+            const Camera cam =
+                camera({0, 0, float(D)}, {0, 0, 0}, 60, float(kNear), float(far), W, H);
             // A plane through the target tilted 60 degrees away from the viewer, 40 D wide.
             const double a = 60.0 * 0.017453292519943295;
             const glm::dvec2 cs(0.5, 0.8660254037844386); // cos, sin of 60 degrees
             (void)a;
             const glm::dvec3 u(20 * D, 0, 0), v(0, 20 * D * cs.x, -20 * D * cs.y);
-            const Mesh m = quad(glm::vec3(-u - v), glm::vec3(u - v), glm::vec3(u + v), glm::vec3(-u + v));
+            const Mesh m =
+                quad(glm::vec3(-u - v), glm::vec3(u - v), glm::vec3(u + v), glm::vec3(-u + v));
             SsaoParams p;
             p.occlusion.radius = float(0.05 * D);
             p.sampling.samples = 16;
@@ -160,17 +163,21 @@ inline Case depth_precision_ao() {
                         sum += ao.at(x, y);
                     }
             const double mean = px ? sum / px : 1.0;
-            rows.push_back({fmt(r), fmt(frac) + " f", fmt(double(px)), fmt(100.0 * dark / std::max<size_t>(px, 1)) + " %",
-                            fmt(1 - mean)});
+            rows.push_back({fmt(r), fmt(frac) + " f", fmt(double(px)),
+                            fmt(100.0 * dark / std::max<size_t>(px, 1)) + " %", fmt(1 - mean)});
             if (r <= 1e4) dark_small_ratios += dark;
             // Measured (deterministic input; AO bits are the same on every path): 1.8e-4 at
             // 1e5, 0.013 at 1e6, 0.10 at 1e7 (plane at f/2).
             if (r >= 1e5 && frac == 0.5)
                 c.check("f/n " + fmt(r) + ", plane at f/2: AO deficit 1 - mean (self-occlusion)",
-                        1 - mean, "<=", r == 1e5 ? 1e-3 : r == 1e6 ? 0.03 : 0.2);
+                        1 - mean, "<=",
+                        r == 1e5   ? 1e-3
+                        : r == 1e6 ? 0.03
+                                   : 0.2);
         }
     }
-    c.check("f/n <= 1e4 (planes at 0.1 f and 0.5 f): pixels with AO < 1", double(dark_small_ratios), "==", 0);
+    c.check("f/n <= 1e4 (planes at 0.1 f and 0.5 f): pixels with AO < 1", double(dark_small_ratios),
+            "==", 0);
     c.details = "96 x 64 pixels, 16 samples, radius 0.05 D (so the kernel covers the same part "
                 "of the screen at every distance D), bias 0.02 R, no blur. A plane is exactly "
                 "unoccluded in exact arithmetic; any darkening is depth-buffer error.\n" +
@@ -218,7 +225,8 @@ inline Case far_plane_vanish() {
         worst_agreement = std::max(worst_agreement, agreement);
         rows.push_back({fmt(r), fmt(double(last)), fmt(lost * 100) + " %",
                         fmt((far - predicted_t) / far * 100) + " %", fmt(ideal * 100) + " %"});
-        if (r <= 1e3) c.check("f/n " + fmt(r) + ": part of [0, f] lost (%)", lost * 100, "<=", 0.01);
+        if (r <= 1e3)
+            c.check("f/n " + fmt(r) + ": part of [0, f] lost (%)", lost * 100, "<=", 0.01);
         if (r == 1e7) c.check("f/n 1e7: part of [0, f] lost (%)", lost * 100, ">=", 20);
     }
     c.check("farthest drawn depth against the prediction from the float matrix (relative)",
@@ -232,7 +240,8 @@ inline Case far_plane_vanish() {
                 "1e7). At 1e4 and 1e5 it lands beyond f (negative loss: geometry slightly "
                 "beyond the far plane is still drawn - the rasterizer clips only at the near "
                 "plane and relies on the depth test against 1.0 at the far end, as GL's far "
-                "clip would with the ""same matrix). With exact entries the loss would be the last column. "
+                "clip would with the "
+                "same matrix). With exact entries the loss would be the last column. "
                 "Reversed-Z (next case) loses nothing: its d tends to 0, where floats are "
                 "densest.\n" +
                 table({"far/near", "farthest visible t", "lost part of [0, f]",
@@ -312,11 +321,12 @@ inline Case reversed_z() {
         if (r == 1e7) gl_1e7 = gl.max_float, rz_1e7 = rz.max_float;
         rz_lost += rz.vanished;
     }
-    c.check("reversed-Z: max relative error over all ratios (float reconstruction)", rz_worst, "<=",
-            4 * 0x1p-24);
+    c.check("reversed-Z: max relative error over all ratios (float reconstruction)", rz_worst,
+            "<=", 4 * 0x1p-24);
     c.check("reversed-Z: samples lost to the clear value, all ratios", rz_lost, "==", 0);
     c.check("GL: max relative error at f/n 1e7 (float reconstruction)", gl_1e7, ">=", 0.1);
-    c.check("smallest gain of reversed-Z over GL for f/n >= 1e3 (max error ratio)", win_min, ">=", 10);
+    c.check("smallest gain of reversed-Z over GL for f/n >= 1e3 (max error ratio)", win_min,
+            ">=", 10);
     char conclusion[1024];
     std::snprintf(conclusion, sizeof conclusion,
                   "**Conclusion: reversed-Z wins, by a factor that grows with far/near.** Its "

@@ -32,8 +32,8 @@ struct DepthAudit {
                 const double e = expect(cx, cy);
                 const bool want = !std::isnan(e);
                 bool same = true;
-                for (const glm::dvec2 off : {glm::dvec2(o, 0), glm::dvec2(-o, 0), glm::dvec2(0, o),
-                                            glm::dvec2(0, -o)})
+                for (const glm::dvec2 off :
+                     {glm::dvec2(o, 0), glm::dvec2(-o, 0), glm::dvec2(0, o), glm::dvec2(0, -o)})
                     same = same && !std::isnan(expect(cx + off.x, cy + off.y)) == want;
                 if (!same) continue;
                 ++certain;
@@ -151,7 +151,8 @@ inline Case near_plane() {
     std::vector<Setup> setups;
     // A 2000 x 2000 floor as 2 triangles and as 16 x 16 cells, seen at a slant from height 1.
     const glm::dvec3 up(0, 1, 0);
-    setups.push_back({"floor, eye 1 above, near 0.1", camera({0, 1, 0}, {0, 0.2f, -3}, 60, 0.1f, 50, W, H),
+    setups.push_back({"floor, eye 1 above, near 0.1",
+                      camera({0, 1, 0}, {0, 0.2f, -3}, 60, 0.1f, 50, W, H),
                       grid_quad({-1000, 0, 1000}, {2000, 0, 0}, {0, 0, -2000}, 1), up, 0});
     setups.push_back({"16x16 floor, eye 1 above, near 0.1",
                       camera({0, 1, 0}, {0, 0.2f, -3}, 60, 0.1f, 50, W, H),
@@ -206,7 +207,8 @@ inline Case near_plane() {
         total.non_finite += one.non_finite;
         total.max_ulps = std::max(total.max_ulps, one.max_ulps);
         rows.push_back({s.name, fmt(double(st.triangles_clipped)), fmt(double(one.covered)),
-                        fmt(double(one.mismatched)), fmt(double(one.double_hits)), fmt(one.max_ulps)});
+                        fmt(double(one.mismatched)), fmt(double(one.double_hits)),
+                        fmt(one.max_ulps)});
     }
     c.check("covered pixels compared (all set-ups)", double(total.covered), ">=", 30000);
     c.check("pixels covered wrongly or not at all", double(total.mismatched), "==", 0);
@@ -239,11 +241,16 @@ inline Case w_near_zero() {
     // either side, exactly on it, on the near plane, or behind the eye.
     auto depth = [&](int mode) -> double {
         switch (mode) {
-        case 0: return rng.range(0.02, 10);
-        case 1: return std::pow(10.0, rng.range(-30, -3)) * (rng.unit() < 0.5 ? -1 : 1);
-        case 2: return 0.0;
-        case 3: return near_t * (1 + rng.range(-1e-9, 1e-9));
-        default: return -rng.range(0.001, 5);
+        case 0:
+            return rng.range(0.02, 10);
+        case 1:
+            return std::pow(10.0, rng.range(-30, -3)) * (rng.unit() < 0.5 ? -1 : 1);
+        case 2:
+            return 0.0;
+        case 3:
+            return near_t * (1 + rng.range(-1e-9, 1e-9));
+        default:
+            return -rng.range(0.001, 5);
         }
     };
     DepthAudit audit;
@@ -255,8 +262,8 @@ inline Case w_near_zero() {
             const int mode = k == 0 ? int(rng.next() % 2) * 4 : int(rng.next() % 5);
             const double t = depth(mode);
             const double s = std::max(std::fabs(t), 0.05) * 3;
-            m.positions.push_back(glm::vec3(float(rng.range(-s, s)), float(rng.range(-s, s)),
-                                            float(-t)));
+            m.positions.push_back(
+                glm::vec3(float(rng.range(-s, s)), float(rng.range(-s, s)), float(-t)));
             ++modes_seen[mode];
         }
         m.indices = {0, 1, 2};
@@ -311,9 +318,10 @@ inline Case huge_triangles() {
         const glm::dvec2 centre(rng.range(-0.9, 0.9), rng.range(-0.9, 0.9));
         const double r = 2e6;
         Mesh m;
-        for (const glm::dvec2 k : {glm::dvec2(-1, -1), glm::dvec2(1, -1), glm::dvec2(1, 1),
-                                   glm::dvec2(-1, 1)}) {
-            const glm::dvec2 p = centre + r * glm::dvec2(cs.x * k.x - cs.y * k.y, cs.y * k.x + cs.x * k.y);
+        for (const glm::dvec2 k :
+             {glm::dvec2(-1, -1), glm::dvec2(1, -1), glm::dvec2(1, 1), glm::dvec2(-1, 1)}) {
+            const glm::dvec2 p =
+                centre + r * glm::dvec2(cs.x * k.x - cs.y * k.y, cs.y * k.x + cs.x * k.y);
             m.positions.push_back(glm::vec3(float(p.x), float(p.y), 0.0f));
         }
         m.indices = {0, 1, 2, 0, 2, 3};
@@ -329,7 +337,8 @@ inline Case huge_triangles() {
         const glm::dvec2 p0 = through - 2e6 * dir, p1 = through + 2e6 * dir,
                          p2 = through + 2e6 * normal;
         Mesh m;
-        for (const glm::dvec2 p : {p0, p1, p2}) m.positions.push_back(glm::vec3(float(p.x), float(p.y), 0.0f));
+        for (const glm::dvec2 p : {p0, p1, p2})
+            m.positions.push_back(glm::vec3(float(p.x), float(p.y), 0.0f));
         m.indices = {0, 1, 2};
         const glm::dvec2 a(m.positions[0]), b(m.positions[1]);
         const Plane<uint32_t> cover = count_coverage(m, I, I, raster_params(W, H));
@@ -354,9 +363,11 @@ inline Case huge_triangles() {
     for (int i = 0; i < 40; ++i) {
         const double depth = rng.range(1, 20);
         const double reach = 1e6 * 2 * depth * 0.57735; // 1e6 screen widths at that depth
-        const glm::dvec3 n = glm::normalize(glm::dvec3(rng.range(-0.3, 0.3), rng.range(-0.3, 0.3), 1));
+        const glm::dvec3 n =
+            glm::normalize(glm::dvec3(rng.range(-0.3, 0.3), rng.range(-0.3, 0.3), 1));
         const glm::dvec3 p0(rng.range(-1, 1), rng.range(-1, 1), -depth);
-        const glm::dvec3 u = glm::normalize(glm::cross(n, glm::dvec3(0, 1, 0))), v = glm::cross(n, u);
+        const glm::dvec3 u = glm::normalize(glm::cross(n, glm::dvec3(0, 1, 0))),
+                         v = glm::cross(n, u);
         Mesh m = grid_quad(p0 - reach * (u + v), 2 * reach * u, 2 * reach * v, 1);
         const glm::dvec3 a(m.positions[0]), b(m.positions[1]), cc(m.positions[3]);
         const glm::dvec3 ne = glm::normalize(glm::cross(b - a, cc - a));
@@ -381,16 +392,18 @@ inline Case huge_triangles() {
         const GBuffer g = rasterize(m, V, P, raster_params(W, H));
         audit.add(g, count_coverage(m, V, P, raster_params(W, H)), expect, exact);
     }
-    c.check("screen-filling quads (300): pixels not covered exactly once", double(not_once), "==", 0);
-    c.check("huge edge across the screen (300 triangles): pixels on the wrong side", double(edge_wrong), "==", 0);
+    c.check("screen-filling quads (300): pixels not covered exactly once", double(not_once),
+            "==", 0);
+    c.check("huge edge across the screen (300 triangles): pixels on the wrong side",
+            double(edge_wrong), "==", 0);
     c.check("pixels compared against the exact edge", double(edge_certain), ">=", 1000000);
     c.check("slanted planes (40): pixels covered wrongly", double(audit.mismatched), "==", 0);
     c.check("slanted planes: max depth error (float ulps)", audit.max_ulps, "<=", 1.0);
     c.check("non-finite depth or normal values", double(audit.non_finite), "==", 0);
     c.details = "Quads and triangles in NDC with corners at +-2e6 (1e6 screen widths; window "
                 "coordinates around 6e7 pixels) under identity matrices, and perspective planes "
-                "spanning 1e6 screen widths at their depth. " + fmt(double(quads)) +
-                " quads, 64 x 64 pixels.\n";
+                "spanning 1e6 screen widths at their depth. " +
+                fmt(double(quads)) + " quads, 64 x 64 pixels.\n";
     return c;
 }
 
@@ -418,14 +431,15 @@ inline Case far_from_origin() {
             const glm::dvec3 o(offset, offset * 0.5, -offset);
             const glm::vec3 eye = glm::vec3(o + glm::dvec3(0.7, 0.9, 2.6)), target = glm::vec3(o);
             const Camera cam = camera(eye, target, 40, 0.1f, 100, W, H);
-            const Camera cam0 = camera(glm::vec3(0.7f, 0.9f, 2.6f), glm::vec3(0.0f), 40, 0.1f, 100, W, H);
+            const Camera cam0 =
+                camera(glm::vec3(0.7f, 0.9f, 2.6f), glm::vec3(0.0f), 40, 0.1f, 100, W, H);
             for (const Mesh* base : {&box, &sphere}) {
                 const Mesh m = transformed(*base, r, o), m0 = transformed(*base, r, glm::dvec3(0));
                 const glm::mat4 V = view_matrix(cam), P = projection_matrix(cam);
                 wt.add(m, V, P, W, H, true);
                 const Plane<uint32_t> a = count_coverage(m, V, P, raster_params(W, H, true));
-                const Plane<uint32_t> b =
-                    count_coverage(m0, view_matrix(cam0), projection_matrix(cam0), raster_params(W, H, true));
+                const Plane<uint32_t> b = count_coverage(
+                    m0, view_matrix(cam0), projection_matrix(cam0), raster_params(W, H, true));
                 for (int y = 0; y < H; ++y)
                     for (int x = 0; x < W; ++x) {
                         diff_px += (a.at(x, y) > 0) != (b.at(x, y) > 0);
@@ -437,8 +451,8 @@ inline Case far_from_origin() {
         // (no longer convex), so two front faces may legitimately overlap.
         total_bad += wt.cracks + wt.winding + wt.spill;
         max_shift_px = std::max(max_shift_px, diff_px);
-        rows.push_back({fmt(offset), fmt(double(wt.poses)), fmt(double(wt.cracks)), fmt(double(wt.doubles)),
-                        fmt(double(wt.winding)), fmt(double(wt.spill)),
+        rows.push_back({fmt(offset), fmt(double(wt.poses)), fmt(double(wt.cracks)),
+                        fmt(double(wt.doubles)), fmt(double(wt.winding)), fmt(double(wt.spill)),
                         fmt(100.0 * double(diff_px) / double(silhouette)) + " %"});
         if (offset == 1e6) {
             c.check("at 1e6: silhouette pixels that differ from the render at the origin (%)",
@@ -449,14 +463,15 @@ inline Case far_from_origin() {
                     100.0 * double(diff_px) / double(silhouette), "<=", 1.0);
         }
     }
-    c.check("cracks, winding (front != back) or spill pixels at any offset", double(total_bad), "==", 0);
+    c.check("cracks, winding (front != back) or spill pixels at any offset", double(total_bad),
+            "==", 0);
     c.details = "A subdivided box and a subdivided sphere (unit size), 25 random rotations each, "
                 "translated by (o, o/2, -o) with the camera 2.9 units away; 128 x 96 pixels. The "
                 "difference from the same render at the origin is float rounding of the input "
                 "(vertices and eye are floats: at 1e6 their spacing is 0.0625 units, about 2.8 "
                 "pixels here), not the rasterizer.\n" +
-                table({"offset o", "poses", "cracks", "double front (not convex after rounding)", "winding", "spill",
-                       "silhouette px differing from o = 0"},
+                table({"offset o", "poses", "cracks", "double front (not convex after rounding)",
+                       "winding", "spill", "silhouette px differing from o = 0"},
                       rows);
     (void)max_shift_px;
     return c;
@@ -518,7 +533,8 @@ inline Case slivers() {
         inside += in_here;
         rows.push_back({fmt(std::atan2(cs.y, cs.x) * 57.29577951308232) + " deg",
                         fmt(double(st.triangles_in)), fmt(double(st.triangles_dropped)),
-                        fmt(double(st.triangles_culled)), fmt(double(in_here)), fmt(double(bad_here))});
+                        fmt(double(st.triangles_culled)), fmt(double(in_here)),
+                        fmt(double(bad_here))});
     }
     c.check("sliver triangles", double(tris), ">=", 500000);
     c.check("inside pixels compared", double(inside), ">=", 100000);
@@ -560,7 +576,8 @@ inline Case million_subpixel() {
         }
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
-            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, d = a + uint32_t(n + 1), e = d + 1;
+            const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, d = a + uint32_t(n + 1),
+                           e = d + 1;
             if ((i + j) % 2)
                 m.indices.insert(m.indices.end(), {a, b, e, a, e, d});
             else
@@ -570,7 +587,8 @@ inline Case million_subpixel() {
     RasterStats st;
     const auto t0 = std::chrono::steady_clock::now();
     const GBuffer g = rasterize(m, I, I, raster_params(W, H, false, 2), &st);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const Plane<uint32_t> cover = count_coverage(m, I, I, raster_params(W, H, false, 2));
     size_t bad = 0, inside = 0;
     double max_ulps = 0;
@@ -586,7 +604,8 @@ inline Case million_subpixel() {
                 // Depth of the plane z = 0.3 u / side, window depth z / 2 + 1 / 2 (vertex z is
                 // rounded to float, so allow for that: the bound is in float ulps of [0.5, 1)).
                 const double e = 0.5 * (0.3 * u / side) + 0.5;
-                max_ulps = std::max(max_ulps, std::fabs(double(g.depth.at(x, y)) - e) / float_ulp(e));
+                max_ulps =
+                    std::max(max_ulps, std::fabs(double(g.depth.at(x, y)) - e) / float_ulp(e));
             } else if (std::fabs(u) > side / 2 + 1 || std::fabs(v) > side / 2 + 1) {
                 bad += k != 0;
             }
@@ -629,13 +648,13 @@ inline Case degenerate() {
         };
         const uint32_t a = 0, b = 1;
         const glm::vec3 pa = base.positions[a], pb = base.positions[b];
-        const uint32_t mid = add_vertex(0.5f * (pa + pb));            // collinear with a, b
-        const uint32_t copy = add_vertex(pa);                         // a repeated by value
+        const uint32_t mid = add_vertex(0.5f * (pa + pb));             // collinear with a, b
+        const uint32_t copy = add_vertex(pa);                          // a repeated by value
         const uint32_t tiny = add_vertex(pa + glm::vec3(1e-7f, 0, 0)); // snaps onto a
         const uint32_t tiny2 = add_vertex(pa + glm::vec3(0, 1e-7f, 0));
-        const uint32_t list[][3] = {{a, a, b},     {a, a, a},      {a, b, mid},  {b, mid, a},
-                                    {a, copy, b},  {a, tiny, tiny2}, {copy, a, copy},
-                                    {b, a, b}, {nv - 1, nv - 1, nv - 1}};
+        const uint32_t list[][3] = {{a, a, b},       {a, a, a},    {a, b, mid},
+                                    {b, mid, a},     {a, copy, b}, {a, tiny, tiny2},
+                                    {copy, a, copy}, {b, a, b},    {nv - 1, nv - 1, nv - 1}};
         for (const auto& t : list) junk.indices.insert(junk.indices.end(), {t[0], t[1], t[2]});
         const size_t added = sizeof(list) / sizeof(list[0]);
         RasterStats s0, s1;
@@ -657,7 +676,8 @@ inline Case degenerate() {
     }
     c.check("buffers (depth, normal, prim_id, coverage) changed by adding 9 degenerate triangles",
             double(changed), "==", 0);
-    c.check("degenerate triangles not counted as dropped or culled", double(dropped_expected - dropped_counted), "==", 0);
+    c.check("degenerate triangles not counted as dropped or culled",
+            double(dropped_expected - dropped_counted), "==", 0);
     c.details = "The builtin sphere with and without vertex normals, plus (a, a, b), (a, a, a), "
                 "collinear (a, b, midpoint) in both orders, a vertex repeated by value, a "
                 "triangle of area 5e-15 (below the 1/256 pixel grid), (b, a, b) and the last "
@@ -685,7 +705,9 @@ inline Case watertight() {
     };
     std::vector<Subject> subjects;
     subjects.push_back({"sphere, subdivided once (5120 triangles)",
-                        subdivide_sphere(builtin_mesh("sphere"), 0.5), true, {}});
+                        subdivide_sphere(builtin_mesh("sphere"), 0.5),
+                        true,
+                        {}});
     subjects.push_back({"box, 8 x 8 quads per face (768 triangles)", subdivided_box(8), true, {}});
     subjects.push_back({"stairs (builtin, not convex)", builtin_mesh("stairs"), false, {}});
     for (Subject& s : subjects) {
@@ -696,7 +718,8 @@ inline Case watertight() {
     }
     const float fovy = 40;
     const double dist = 2.6;
-    const double px_world = 2 * dist * double(tan_deterministic(fovy * 0.5f * 0.017453292519943295f)) / H;
+    const double px_world =
+        2 * dist * double(tan_deterministic(fovy * 0.5f * 0.017453292519943295f)) / H;
     Rng rng(1000);
     const Camera cam = camera({0, 0, float(dist)}, {0, 0, 0}, fovy, 0.1f, 10, W, H);
     const glm::mat4 V = view_matrix(cam), P = projection_matrix(cam);
@@ -704,7 +727,8 @@ inline Case watertight() {
         const glm::dmat3 r = random_rotation(rng);
         const glm::dvec3 t(rng.unit() * px_world, rng.unit() * px_world, rng.range(-0.3, 0.3));
         const double scale = rng.range(0.8, 1.3);
-        for (Subject& s : subjects) s.audit.add(transformed(s.mesh, r, t, scale), V, P, W, H, s.convex);
+        for (Subject& s : subjects)
+            s.audit.add(transformed(s.mesh, r, t, scale), V, P, W, H, s.convex);
     }
     std::vector<std::vector<std::string>> rows;
     size_t poses = 0, inside = 0, cracks = 0, doubles = 0, winding = 0, spill = 0;
@@ -730,16 +754,17 @@ inline Case watertight() {
             1e6 * double(doubles) / double(std::max<size_t>(inside, 1)), "<=", 1.0);
     c.check("pixels where back-face count != front-face count", double(winding), "==", 0);
     c.check("pixels covered outside every triangle", double(spill), "==", 0);
-    c.details = "Each pose: a random rotation from a uniform unit quaternion, a translation by "
-                "[0, 1) pixel in x and y and +-0.3 in depth, a scale in [0.8, 1.3]; 96 x 80 pixels; "
-                "count_coverage with and without back-face culling. Front == back holds exactly "
-                "at every pixel: it is a property of the snapped geometry. 'Double front' on a "
-                "convex mesh is not quite: back-face culling uses the snapped orientation, and "
-                "a back face seen edge-on (true area a few thousandths of a pixel) can snap to "
-                "a front face and hit a pixel centre.\n" +
-                table({"mesh", "poses", "inside px", "cracks", "double front", "front != back px",
-                       "spill px"},
-                      rows);
+    c.details =
+        "Each pose: a random rotation from a uniform unit quaternion, a translation by "
+        "[0, 1) pixel in x and y and +-0.3 in depth, a scale in [0.8, 1.3]; 96 x 80 pixels; "
+        "count_coverage with and without back-face culling. Front == back holds exactly "
+        "at every pixel: it is a property of the snapped geometry. 'Double front' on a "
+        "convex mesh is not quite: back-face culling uses the snapped orientation, and "
+        "a back face seen edge-on (true area a few thousandths of a pixel) can snap to "
+        "a front face and hit a pixel centre.\n" +
+        table({"mesh", "poses", "inside px", "cracks", "double front", "front != back px",
+               "spill px"},
+              rows);
     return c;
 }
 

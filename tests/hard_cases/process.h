@@ -22,8 +22,8 @@
 namespace ssao::test {
 
 struct ProcessResult {
-    int exit_code = -1;   // the exit status, or -1 if the process did not exit normally
-    int signal = 0;       // the signal that ended it, if any
+    int exit_code = -1; // the exit status, or -1 if the process did not exit normally
+    int signal = 0;     // the signal that ended it, if any
     bool timed_out = false;
     double max_rss_mib = 0; // peak resident set size of the child
     double seconds = 0;
@@ -50,7 +50,8 @@ inline ProcessResult run_process(const std::filesystem::path& program,
                                  const std::filesystem::path& cwd,
                                  const std::filesystem::path& scratch, double timeout_s = 120) {
     std::filesystem::create_directories(scratch);
-    const std::filesystem::path out_path = scratch / "stdout.txt", err_path = scratch / "stderr.txt";
+    const std::filesystem::path out_path = scratch / "stdout.txt",
+                                err_path = scratch / "stderr.txt";
     std::vector<std::string> argv_s;
     argv_s.push_back(program.string());
     argv_s.insert(argv_s.end(), args.begin(), args.end());

@@ -55,7 +55,8 @@ inline Case grazing() {
         const double a = angle * 0.017453292519943295;
         const glm::dvec2 cs(cos_deterministic(a), sin_deterministic(a));
         const glm::dvec3 u(200, 0, 0), v(0, 200 * cs.x, -200 * cs.y);
-        const Mesh m = quad(glm::vec3(-u - v), glm::vec3(u - v), glm::vec3(u + v), glm::vec3(-u + v));
+        const Mesh m =
+            quad(glm::vec3(-u - v), glm::vec3(u - v), glm::vec3(u + v), glm::vec3(-u + v));
         const Render r = render_scene(m, camera({0, 0, 3}, {0, 0, 0}, 60, 0.1f, 100, W, H));
         const FloatPlane ao = compute_ao(r.g, r.proj, ao_params(0.3f), SimdPath::automatic, 1);
         size_t px = 0, dark = 0;
@@ -150,14 +151,15 @@ inline Case halo() {
     c.check("gaps >= R: halo width, raw and depth blur (px)", double(beyond_r), "==", 0);
     c.check("depth blur: halo width - expected reach, worst gap (px; the blur adds 2 taps)",
             depth_excess, "<=", 3.0);
-    c.details = "A foreground half-plane 3 units from the eye in front of a wall `gap` behind "
-                "it; radius R = 0.3, 32 samples, 160 x 100 pixels. The halo is the farthest "
-                "background column (counted from the foreground edge) with AO < 1. Expected "
-                "reach: occluders count only within R in 3D, so the wall can be darkened at most "
-                "sqrt(R^2 - gap^2) beyond the edge, none for gap >= R; the box blur (4 x 4) "
-                "spreads the foreground's own AO over the edge as well.\n" +
-                table({"gap", "expected reach (px)", "halo raw (px)", "halo box blur", "halo depth blur"},
-                      rows);
+    c.details =
+        "A foreground half-plane 3 units from the eye in front of a wall `gap` behind "
+        "it; radius R = 0.3, 32 samples, 160 x 100 pixels. The halo is the farthest "
+        "background column (counted from the foreground edge) with AO < 1. Expected "
+        "reach: occluders count only within R in 3D, so the wall can be darkened at most "
+        "sqrt(R^2 - gap^2) beyond the edge, none for gap >= R; the box blur (4 x 4) "
+        "spreads the foreground's own AO over the edge as well.\n" +
+        table({"gap", "expected reach (px)", "halo raw (px)", "halo box blur", "halo depth blur"},
+              rows);
     return c;
 }
 
@@ -199,11 +201,14 @@ inline Case screen_edges() {
     double centre = 0, edges = 0;
     for (int x = W / 2 - 8; x < W / 2 + 8; ++x) centre += darkest[x] / 16;
     for (int x : {0, 1, W - 2, W - 1}) edges += darkest[x] / 4;
-    c.check("uniform floor: border ring mean AO - interior mean AO", border / nb - interior / ni, ">=", -1e-3);
+    c.check("uniform floor: border ring mean AO - interior mean AO", border / nb - interior / ni,
+            ">=", -1e-3);
     c.check("crease: darkest AO at the centre columns", centre, "<=", 0.9);
-    c.check("crease: lightening at the left/right edge columns (edge - centre)", edges - centre, "<=", 0.25);
+    c.check("crease: lightening at the left/right edge columns (edge - centre)", edges - centre,
+            "<=", 0.25);
     c.details = "(a) A floor seen at a slant filling 160 x 96 pixels, R 0.5, 32 samples: border "
-                "ring (2 pixels) mean " + fmt(border / nb) + ", interior " + fmt(interior / ni) +
+                "ring (2 pixels) mean " +
+                fmt(border / nb) + ", interior " + fmt(interior / ni) +
                 ". (b) A floor-wall crease across the whole screen: darkest AO " + fmt(centre) +
                 " at the centre columns, " + fmt(edges) +
                 " at the outermost two columns on each side. Off-screen samples count as "
@@ -243,7 +248,8 @@ inline Case background() {
             if (r.g.depth.at(x, y) < 1.0f) zero.at(x, y) = 0.0f;
     double depth_leak = 0, box_leak = 0;
     for (const BlurMode b : {BlurMode::box, BlurMode::depth}) {
-        const FloatPlane out = blur_ao(zero, r.g, r.proj, ao_params(0.4f, 16, b), SimdPath::automatic, 1);
+        const FloatPlane out =
+            blur_ao(zero, r.g, r.proj, ao_params(0.4f, 16, b), SimdPath::automatic, 1);
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) {
                 const bool fg = r.g.depth.at(x, y) < 1.0f;
@@ -263,7 +269,9 @@ inline Case background() {
     c.check("depth blur: background leaking into the foreground (max)", depth_leak, "==", 0);
     c.check("empty scene: pixels with depth or AO != 1", double(empty_bad), "==", 0);
     c.details = "A sphere in empty space, 96 x 72 pixels. The plain box blur does mix the two "
-                "(max leak " + fmt(box_leak) + " on a 0/1 image) - that is what depth-aware "
+                "(max leak " +
+                fmt(box_leak) +
+                " on a 0/1 image) - that is what depth-aware "
                 "blurring is for.\n";
     return c;
 }
@@ -288,7 +296,8 @@ inline Case thin_occluders() {
         const double th = k * bias_eye;
         Mesh m = quad({-20, 0, -20}, {-20, 0, 20}, {20, 0, 20}, {20, 0, -20}); // floor, faces +y
         Mesh plate = subdivided_box(1);
-        for (glm::vec3& p : plate.positions) p = glm::vec3(glm::dvec3(p) * glm::dvec3(1, th, 1) + glm::dvec3(0, th / 2, 0));
+        for (glm::vec3& p : plate.positions)
+            p = glm::vec3(glm::dvec3(p) * glm::dvec3(1, th, 1) + glm::dvec3(0, th / 2, 0));
         append_mesh(m, plate);
         const Camera cam = camera({0, 2.2f, 2.2f}, {0, 0, 0}, 50, 0.05f, 50, W, H);
         const Render r = render_scene(m, cam);
@@ -306,7 +315,8 @@ inline Case thin_occluders() {
                 const glm::dvec3 o = glm::dvec3(inv_v * glm::dvec4(0, 0, 0, 1));
                 const glm::dvec3 dw = glm::dvec3(inv_v * glm::dvec4(dir, 0));
                 const glm::dvec3 p = o + dw * (-o.y / dw.y);
-                const double dx = std::max(0.0, std::fabs(p.x) - 0.5), dz = std::max(0.0, std::fabs(p.z) - 0.5);
+                const double dx = std::max(0.0, std::fabs(p.x) - 0.5),
+                             dz = std::max(0.0, std::fabs(p.z) - 0.5);
                 const double dist = std::sqrt(dx * dx + dz * dz);
                 if (dist <= 0.02 || dist > R) continue;
                 sum += ao.at(x, y);
@@ -319,16 +329,19 @@ inline Case thin_occluders() {
         if (k == 10.0) at_10 = mean;
         rows.push_back({fmt(k) + " x bias", fmt(th), fmt(double(n)), fmt(mean), fmt(double(dark))});
     }
-    c.check("plates thinner than the bias: darkened floor pixels around them", double(thin_dark), "==", 0);
-    c.check("plates thicker than the bias that darken no floor pixel", thick_clean ? 1 : 0, "==", 0);
+    c.check("plates thinner than the bias: darkened floor pixels around them", double(thin_dark),
+            "==", 0);
+    c.check("plates thicker than the bias that darken no floor pixel", thick_clean ? 1 : 0,
+            "==", 0);
     c.check("plate of 10 x bias: mean AO of the floor ring", at_10, "<=", 0.995);
-    c.details = "A unit square plate of thickness t on a floor, seen from 45 degrees above, R = 0.4, "
-                "bias 0.02 R = 0.008, 32 samples. The ring: floor points 0.02 .. R from the "
-                "plate's footprint, as far as visible (the thick plates hide part of it, so "
-                "the means are not comparable between rows). The bias is a thickness "
-                "threshold: anything thinner than 0.02 R casts no AO at all, contact shadows of "
-                "thin objects included.\n" +
-                table({"thickness", "t", "ring px", "mean AO", "px with AO < 1"}, rows);
+    c.details =
+        "A unit square plate of thickness t on a floor, seen from 45 degrees above, R = 0.4, "
+        "bias 0.02 R = 0.008, 32 samples. The ring: floor points 0.02 .. R from the "
+        "plate's footprint, as far as visible (the thick plates hide part of it, so "
+        "the means are not comparable between rows). The bias is a thickness "
+        "threshold: anything thinner than 0.02 R casts no AO at all, contact shadows of "
+        "thin objects included.\n" +
+        table({"thickness", "t", "ring px", "mean AO", "px with AO < 1"}, rows);
     return c;
 }
 
@@ -352,12 +365,16 @@ inline Case samples_near_eye() {
     };
     std::vector<Setup> setups;
     Mesh box = builtin_mesh("box");
-    setups.push_back({"inside a unit box, R = 2", box, camera({0.1f, 0.05f, 0.2f}, {0.3f, 0.1f, -1}, 100, 0.01f, 10, W, H), 2.0f});
-    setups.push_back({"1e-3 from a wall, R = 1", quad({-5, -5, 0}, {5, -5, 0}, {5, 5, 0}, {-5, 5, 0}),
+    setups.push_back({"inside a unit box, R = 2", box,
+                      camera({0.1f, 0.05f, 0.2f}, {0.3f, 0.1f, -1}, 100, 0.01f, 10, W, H), 2.0f});
+    setups.push_back({"1e-3 from a wall, R = 1",
+                      quad({-5, -5, 0}, {5, -5, 0}, {5, 5, 0}, {-5, 5, 0}),
                       camera({0, 0, 1e-3f}, {0.7f, 0, -1}, 120, 1e-4f, 10, W, H), 1.0f});
-    setups.push_back({"floor at eye height 1e-4, R = 10", quad({-50, 0, -50}, {-50, 0, 50}, {50, 0, 50}, {50, 0, -50}),
+    setups.push_back({"floor at eye height 1e-4, R = 10",
+                      quad({-50, 0, -50}, {-50, 0, 50}, {50, 0, 50}, {50, 0, -50}),
                       camera({0, 1e-4f, 0}, {0, 0, -1}, 90, 1e-5f, 100, W, H), 10.0f});
-    setups.push_back({"inside a box, R = 1e30", box, camera({0, 0, 0}, {0, 0, -1}, 90, 0.01f, 10, W, H), 1e30f});
+    setups.push_back(
+        {"inside a box, R = 1e30", box, camera({0, 0, 0}, {0, 0, -1}, 90, 0.01f, 10, W, H), 1e30f});
     for (const Setup& s : setups) {
         const Render r = render_scene(s.mesh, s.cam);
         double sum = 0;

@@ -370,8 +370,9 @@ const char* kUsage =
     "  --threads LIST      (default 1,2)\n"
     "  --horizon LIST      horizon configurations SxK (slices x steps, swept over "
     "--horizon-blurs)\n"
-    "                      or SxK:BLUR (that blur only); 'none': the seed method only (default\n"
-    "                      1x8,2x8,2x12,2x16,3x16,4x16,2x16:none,2x16:depth)\n"
+    "                      or SxK:BLUR (that blur only), SxK/2 on 2x2 blocks; 'none': the seed\n"
+    "                      method only (default 1x8,2x8,2x12,2x16,3x16,4x16,2x16:none,\n"
+    "                      2x16:depth,2x8/2,3x16/2)\n"
     "  --horizon-blurs LIST  blurs for the SxK horizon points (default plane)\n"
     "  --horizon-blur-size N  footprint side of the horizon method's blurs (default 3)\n"
     "  --horizon-converged SxK[xN]  the horizon method's converged estimate: S slices x K\n"
@@ -438,7 +439,14 @@ Options parse(int argc, char** argv) {
                 for (const std::string& item : split(v, ',')) {
                     const auto colon = item.find(':');
                     HorizonPoint hp;
-                    std::tie(hp.slices, hp.steps) = slices_steps(item.substr(0, colon), a);
+                    std::string point = item.substr(0, colon);
+                    if (const auto slash = point.find('/'); slash != std::string::npos) {
+                        hp.resolution = to_int(point.substr(slash + 1), a);
+                        if (hp.resolution < 1 || hp.resolution > 2)
+                            throw Error("bad '" + item + "' for " + a + " (SxK/1 or SxK/2)");
+                        point = point.substr(0, slash);
+                    }
+                    std::tie(hp.slices, hp.steps) = slices_steps(point, a);
                     if (colon != std::string::npos) {
                         hp.has_blur = true;
                         hp.blur = parse_blur_mode(item.substr(colon + 1));

@@ -13,12 +13,13 @@
 
 namespace ssao::report {
 
-// One horizon configuration of the sweep: slices x steps per pixel, and the blur; a point whose
-// blur is unset is swept over Options::horizon_blurs.
+// One horizon configuration of the sweep: slices x steps per pixel (or per 2x2 block), and the
+// blur; a point whose blur is unset is swept over Options::horizon_blurs.
 struct HorizonPoint {
     int slices = 2, steps = 8;
     bool has_blur = false;
     BlurMode blur = BlurMode::plane;
+    int resolution = 1; // "SxK/2": on 2x2 blocks
 };
 
 struct Options {
@@ -39,7 +40,9 @@ struct Options {
                                       {3, 16},
                                       {4, 16},
                                       {2, 16, true, BlurMode::none},
-                                      {2, 16, true, BlurMode::depth}};
+                                      {2, 16, true, BlurMode::depth},
+                                      {2, 8, false, BlurMode::plane, 2},
+                                      {3, 16, false, BlurMode::plane, 2}};
     std::vector<BlurMode> horizon_blurs{BlurMode::plane};
     int horizon_blur_size = 3;
     // The horizon method's own converged estimate (its "grain" reference): slices x steps, no blur,

@@ -26,33 +26,38 @@ struct Config {
     int samples = 0, slices = 0, steps = 0;
     BlurMode blur = BlurMode::none;
     int blur_size = 0;
+    int resolution = 1; // the horizon method: slices marched once per resolution^2 pixels
 
     SsaoParams apply(SsaoParams p) const {
         p.method = method;
         if (method == AoMethod::seed)
             p.sampling.samples = samples;
         else
-            p.horizon.slices = slices, p.horizon.steps = steps;
+            p.horizon.slices = slices, p.horizon.steps = steps, p.horizon.resolution = resolution;
         p.blur.mode = blur;
         p.blur.size = blur == BlurMode::none ? 0 : blur_size;
         return p;
     }
     // The footprint side the blur uses (0 without a blur).
     int footprint() const { return blur == BlurMode::none ? 0 : blur_footprint(apply({})); }
-    // Short and comma-free (CSV): "8 box", "3x16 plane 3", "2x16 none".
+    // Short and comma-free (CSV): "8 box", "3x16 plane 3", "2x16 none", "3x16/2 plane 3" (on 2x2
+    // blocks).
     std::string name() const {
-        std::string s = method == AoMethod::seed ? fmt("%d", samples) : fmt("%dx%d", slices, steps);
+        std::string s = label();
         s += std::string(" ") + to_string(blur);
         if (method == AoMethod::horizon && blur != BlurMode::none) s += fmt(" %d", footprint());
         return s;
     }
     // The label of a plot point.
     std::string label() const {
-        return method == AoMethod::seed ? fmt("%d", samples) : fmt("%dx%d", slices, steps);
+        if (method == AoMethod::seed) return fmt("%d", samples);
+        return resolution == 1 ? fmt("%dx%d", slices, steps)
+                               : fmt("%dx%d/%d", slices, steps, resolution);
     }
     bool operator==(const Config& o) const {
         return method == o.method && samples == o.samples && slices == o.slices &&
-               steps == o.steps && blur == o.blur && footprint() == o.footprint();
+               steps == o.steps && blur == o.blur && footprint() == o.footprint() &&
+               resolution == o.resolution;
     }
 };
 
@@ -67,7 +72,8 @@ std::vector<Config> sweep_configs(const Options& opt) {
         for (BlurMode b : opt.blurs) add({AoMethod::seed, n, 0, 0, b, 0});
     for (const HorizonPoint& hp : opt.horizon)
         for (BlurMode b : hp.has_blur ? std::vector<BlurMode>{hp.blur} : opt.horizon_blurs)
-            add({AoMethod::horizon, 0, hp.slices, hp.steps, b, opt.horizon_blur_size});
+            add({AoMethod::horizon, 0, hp.slices, hp.steps, b, opt.horizon_blur_size,
+                 hp.resolution});
     return c;
 }
 
@@ -190,7 +196,8 @@ std::string config_cells(const Config& c) {
     if (c.method == AoMethod::seed)
         return fmt("seed | %d samples, %s", c.samples,
                    c.blur == BlurMode::none ? "no blur" : to_string(c.blur));
-    return fmt("horizon | %d x %d, %s", c.slices, c.steps,
+    return fmt("horizon | %d x %d%s, %s", c.slices, c.steps,
+               c.resolution == 1 ? "" : fmt(" on %dx%d blocks", c.resolution, c.resolution).c_str(),
                c.blur == BlurMode::none ? "no blur"
                                         : fmt("%s %d", to_string(c.blur), c.footprint()).c_str());
 }

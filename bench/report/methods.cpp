@@ -63,6 +63,10 @@ std::vector<MethodConfig> method_configs() {
         {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
         {3, 16, 2, BlurMode::plane, 3, t, 0.0f, 16.0f, 2},
         {3, 16, 2, BlurMode::plane, 5, t, 0.0f, 16.0f, 2},
+        {4, 16, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
+        {6, 16, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
+        {3, 24, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
+        {4, 24, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
     };
     for (const Variant& v : variants) {
         SsaoParams p;

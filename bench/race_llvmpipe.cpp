@@ -7,8 +7,11 @@
 // see the same machine load. Every pass is bounded by glFinish on the GL side.
 //
 // Usage: race_llvmpipe [FILE.view | --heavy] [--width W] [--height H] [--samples N]
-//                      [--blur none|box|depth] [--runs K]
-// Default: ../shared/meshes/sponza.view at 1920x1080, 16 samples, box blur, 9 timed runs each.
+//                      [--blur none|box|depth] [--accurate] [--runs K]
+// Default: ../shared/meshes/sponza.view at 1920x1080, the seed method with 16 samples, box blur,
+// 9 timed runs each. --accurate: the horizon method at the accurate preset instead (3 slices x 16
+// steps, the plane-aware blur, coarse fetches from 16 pixels; README), which has its own samples
+// and blur.
 // --heavy: the generated heavy scene of raster_bench (heavy_scene.h, 1.3 million triangles)
 // instead of a file.
 #include <cerrno>
@@ -38,6 +41,7 @@ struct Options {
     bool heavy = false;
     int width = 1920, height = 1080, samples = 16, runs = 9;
     BlurMode blur = BlurMode::box;
+    bool accurate = false, samples_given = false, blur_given = false;
 };
 
 int parse_int(const char* opt, const char* v, int lo, int hi) {
@@ -64,11 +68,13 @@ Options parse(int argc, char** argv, int first) {
         else if (a == "--height")
             o.height = parse_int("--height", value(), 1, 16384);
         else if (a == "--samples")
-            o.samples = parse_int("--samples", value(), 1, 4096);
+            o.samples = parse_int("--samples", value(), 1, 4096), o.samples_given = true;
         else if (a == "--runs")
             o.runs = parse_int("--runs", value(), 1, 1000);
         else if (a == "--blur")
-            o.blur = parse_blur_mode(value());
+            o.blur = parse_blur_mode(value()), o.blur_given = true;
+        else if (a == "--accurate")
+            o.accurate = true;
         else if (a == "--heavy")
             o.heavy = true;
         else if (!a.empty() && a[0] == '-')
@@ -76,6 +82,9 @@ Options parse(int argc, char** argv, int first) {
         else
             o.file = a;
     }
+    if (o.accurate && (o.samples_given || o.blur_given))
+        throw Error("--accurate sets the method, its sampling and its blur: not with --samples or "
+                    "--blur");
     return o;
 }
 
@@ -93,6 +102,13 @@ Setup load(const Options& o) {
     validate_camera(s.camera);
     s.params.sampling.samples = o.samples;
     s.params.blur.mode = o.blur;
+    if (o.accurate) {
+        s.params.method = AoMethod::horizon;
+        s.params.horizon.slices = 3;
+        s.params.horizon.steps = 16;
+        s.params.horizon.lod_pixels = 16.0f;
+        s.params.blur.mode = BlurMode::plane;
+    }
     s.params.occlusion.radius = default_radius(s.scene.mesh);
     validate(s.params);
     return s;
@@ -210,18 +226,22 @@ void print_row(const char* pass, std::vector<double> ours, std::vector<double> g
 int race(int argc, char** argv) {
     const Options o = parse(argc, argv, 1);
     const Setup s = load(o);
-    std::vector<std::string> wargs = {"--worker",  o.file,
-                                      "--width",   std::to_string(o.width),
-                                      "--height",  std::to_string(o.height),
-                                      "--samples", std::to_string(o.samples),
-                                      "--blur",    to_string(o.blur)};
+    std::vector<std::string> wargs = {"--worker", o.file,
+                                      "--width",  std::to_string(o.width),
+                                      "--height", std::to_string(o.height)};
+    if (o.accurate)
+        wargs.push_back("--accurate");
+    else
+        wargs.insert(wargs.end(),
+                     {"--samples", std::to_string(o.samples), "--blur", to_string(o.blur)});
     if (o.heavy) wargs.push_back("--heavy");
-    std::printf(
-        "race: %s, %dx%d, %zu triangles, %d samples, radius %g, %s blur; %d timed runs each "
-        "(after 2 untimed), ours and llvmpipe alternating; medians in ms\n",
-        o.heavy ? "heavy scene (generated)" : o.file.c_str(), o.width, o.height,
-        s.scene.mesh.triangle_count(), o.samples, s.params.occlusion.radius, to_string(o.blur),
-        o.runs);
+    const std::string method = o.accurate ? std::string("horizon 3 x 16, coarse from 16 px")
+                                          : "seed " + std::to_string(o.samples) + " samples";
+    std::printf("race: %s, %dx%d, %zu triangles, %s, radius %g, %s blur; %d timed runs each "
+                "(after 2 untimed), ours and llvmpipe alternating; medians in ms\n",
+                o.heavy ? "heavy scene (generated)" : o.file.c_str(), o.width, o.height,
+                s.scene.mesh.triangle_count(), method.c_str(), s.params.occlusion.radius,
+                to_string(s.params.blur.mode), o.runs);
     cpu_set_t all;
     sched_getaffinity(0, sizeof all, &all);
     struct Pairing {

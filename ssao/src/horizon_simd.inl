@@ -72,11 +72,12 @@ struct Slice {
     Vec3 u;
     M valid;
 };
-// One side of a slice: its horizon (by its cosine and arc measure), the previous step's distance,
-// the occlusion found so far.
+// One side of a slice: its horizon (by its cosine and arc measure), the previous fetched step's
+// e^2 and rd (its distance t, recomputed from them only where the horizon rises), the occlusion
+// found so far.
 struct Side {
     bool positive;
-    F a_lim, cos_cur, a_cur, t_prev, occluded;
+    F a_lim, cos_cur, a_cur, e2_prev, rd_prev, occluded;
 };
 
 inline Side start_side(bool positive, F gamma, F cos_g, F sin_g) {
@@ -88,27 +89,55 @@ inline Side start_side(bool positive, F gamma, F cos_g, F sin_g) {
     side.a_lim = arc_measure(h_lim, cos_lim, sin_lim, cos_g, sin_g);
     side.cos_cur = cos_lim;
     side.a_cur = side.a_lim;
-    side.t_prev = L::zero();
+    side.e2_prev = L::zero(); // t = 0, as the reference's t_prev starts
+    side.rd_prev = L::set1(1.0f);
     side.occluded = L::zero();
     return side;
 }
 
-// The steps of a side are marched a chunk at a time in three passes, so that each pass's
-// iterations are short and independent: one step's whole chain (fetch, square root, division,
-// acos, arc) is longer than the out-of-order window, and marched as one loop body the steps
-// would run one after another at its latency. Only the last pass, the horizon's running maximum,
-// carries a dependency from step to step, and it is a few selects long.
+// The reference's sample distance t = |e|^2 / (|e| rd), from e^2 and rd, in its order.
+struct Distance {
+    F t, inv_e_rd;
+};
+inline Distance sample_distance(F e2, F rd) {
+    const F zero = L::zero();
+    const F e_len = L::sqrt(e2);
+    const F inv_e_rd = L::div(L::set1(1.0f), L::mul(e_len, rd));
+    return {L::select(L::gt(e_len, zero), L::mul(e2, inv_e_rd), zero), inv_e_rd};
+}
+
+// The steps of a side are marched a chunk at a time in passes, so that each pass's iterations are
+// short and independent: one step's whole chain (fetch, square root, division, acos, arc) is
+// longer than the out-of-order window, and marched as one loop body the steps would run one after
+// another at its latency. Only the horizon's running maximum carries a dependency from step to
+// step.
+//
+// The horizon rises at few steps (on the five shared meshes at 1920x1080, 3 x 16: in 1-6 % of the
+// lanes, and at 3-15 % of the steps in any lane of eight), so the square root and the division
+// that give a step's distance and horizon cosine are taken only at steps where some lane may rise.
+// That is decided without them, conservatively: a lane is ruled out only when the products of
+// e^2, rd and the horizon cosine so far put the step beyond R or below the horizon by a relative
+// margin of 1e-4, far above the few float roundings between those products and the reference's
+// quotients, and only where every operand is far from underflow and overflow. So the steps whose
+// exact values are skipped are steps where the reference's horizon does not rise, and every value
+// that reaches the output is computed as the reference computes it.
 constexpr int kChunk = 8;
+constexpr float kRuleOutMargin = 1e-4f;
 struct StepBatch {
+    // Pass 1, every step.
+    F rd[kChunk], e2[kChunk], e_v[kChunk], e_u[kChunk]; // e . v and e . u
+    F ray_x[kChunk], ray_y[kChunk];                     // the view ray (thickness > 0 only)
+    M fetched[kChunk]; // a surface point was found: its t is the side's last
+    M above[kChunk];   // above F's tangent plane by the bias
+    // Pass 2, only at steps where some lane may rise (exact[k]).
+    bool exact[kChunk];
     F t[kChunk], cos_h[kChunk], sin_h[kChunk], a[kChunk];
     F cos_b[kChunk], a_back[kChunk]; // the slab's back (thickness > 0 only)
-    M fetched[kChunk];               // a surface point was found: its t is the side's last
-    M occluder[kChunk];              // within R and above F's tangent plane by the bias
     M rises[kChunk];                 // an occluder above the horizon so far: the horizon rises
 };
 
 // Pass 1 of a step `signed_offset` pixels from the pixel centre along the slice: the surface point
-// and its horizon cosine and sine. No branch: which lanes are masked off is data-dependent.
+// and its offset e from F. No branch: which lanes are masked off is data-dependent.
 inline void fetch_step(const HorizonJob& j, const PixelFrame& px, const Slice& sl, F offset,
                        bool positive, StepBatch& b, int k) {
     const F one = L::set1(1.0f), zero = L::zero(), half = L::set1(0.5f);
@@ -147,26 +176,66 @@ inline void fetch_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
     const F rd = L::add(L::add(rd_texel, L::mul(slope_x, L::sub(qx, centre_x))),
                         L::mul(slope_y, L::sub(qy, centre_y)));
     m = L::mand(m, L::gt(rd, zero));
-    // e = r(q) - F rd = rd (sample - F): one square root and one division per step.
+    // e = r(q) - F rd = rd (sample - F).
     const F ndc_x = L::sub(L::mul(qx, L::set1(j.two_over_width)), one);
     const F ndc_y = L::sub(L::mul(qy, L::set1(j.two_over_height)), one);
     const Vec3 ray = {L::mul(ndc_x, L::set1(j.inv_p00)), L::mul(ndc_y, L::set1(j.inv_p11)),
                       L::set1(-1.0f)};
     const Vec3 e = {L::sub(ray.x, L::mul(px.p.x, rd)), L::sub(ray.y, L::mul(px.p.y, rd)),
                     L::sub(ray.z, L::mul(px.p.z, rd))};
-    const F e2 = dot3(e, e);
-    const F e_len = L::sqrt(e2);
-    const F inv_e_rd = L::div(one, L::mul(e_len, rd));
-    b.t[k] = L::select(L::gt(e_len, zero), L::mul(e2, inv_e_rd), zero);
+    b.rd[k] = rd;
+    b.e2[k] = dot3(e, e);
+    b.e_v[k] = dot3(e, px.v);
+    b.e_u[k] = dot3(e, sl.u);
     b.fetched[k] = m;
-    b.occluder[k] = L::mand(m, L::mand(L::lt(b.t[k], L::set1(j.radius)),
-                                       L::gt(dot3(e, px.n), L::mul(L::set1(j.bias_eye), rd))));
-    const F inv_e = L::mul(rd, inv_e_rd);
-    const F cos_h = L::mul(dot3(e, px.v), inv_e);
+    b.above[k] = L::mand(m, L::gt(dot3(e, px.n), L::mul(L::set1(j.bias_eye), rd)));
+    if (j.thickness_eye > 0.0f) {
+        b.ray_x[k] = ray.x;
+        b.ray_y[k] = ray.y;
+    }
+}
+
+// The lanes of step k that may rise above the horizon cos_cur, from products only (see above).
+inline M may_rise(const HorizonJob& j, const StepBatch& b, int k, F cos_cur) {
+    const F zero = L::zero();
+    const F rd = b.rd[k], e2 = b.e2[k], e_v = b.e_v[k];
+    const M in_range = L::mand(L::mand(L::gt(rd, L::set1(1e-15f)), L::lt(rd, L::set1(1e15f))),
+                               L::mand(L::gt(e2, L::set1(1e-24f)), L::lt(e2, L::set1(1e24f))));
+    // Beyond R: e^2 > (R rd)^2 (1 + margin), so t = |e| / rd > R.
+    const F r_rd = L::mul(L::set1(j.radius), rd);
+    const M beyond = L::mand(L::gt(r_rd, L::set1(1e-12f)),
+                             L::gt(e2, L::mul(L::mul(r_rd, r_rd), L::set1(1.0f + kRuleOutMargin))));
+    // Below the horizon: cos_h = (e . v) / |e| against c = cos_cur through (e . v)^2 and c^2 e^2.
+    const F e_v2 = L::mul(e_v, e_v), c2e2 = L::mul(L::mul(cos_cur, cos_cur), e2);
+    const M squares_ok = L::gt(c2e2, L::set1(1e-30f));
+    // c >= 0: e . v <= 0, or (e . v)^2 < c^2 e^2 (1 - margin).
+    const M below_pos = L::mor(
+        L::le(e_v, zero),
+        L::mand(squares_ok, L::lt(e_v2, L::mul(c2e2, L::set1(1.0f - kRuleOutMargin)))));
+    // c < 0: e . v < 0 and (e . v)^2 > c^2 e^2 (1 + margin).
+    const M below_neg =
+        L::mand(L::lt(e_v, zero),
+                L::mand(squares_ok, L::gt(e_v2, L::mul(c2e2, L::set1(1.0f + kRuleOutMargin)))));
+    const M c_pos = L::ge(cos_cur, zero);
+    const M below = L::mor(L::mand(c_pos, below_pos), L::mand(L::mnot(c_pos), below_neg));
+    return L::mand(b.above[k], L::mnot(L::mand(in_range, L::mor(beyond, below))));
+}
+
+// The reference's exact values of step k in every lane: distance, horizon cosine and sine, and
+// the slab's back.
+inline void exact_step(const HorizonJob& j, const PixelFrame& px, const Slice& sl, StepBatch& b,
+                       int k) {
+    const F one = L::set1(1.0f);
+    const F rd = b.rd[k];
+    const Distance d = sample_distance(b.e2[k], rd);
+    b.t[k] = d.t;
+    const F inv_e = L::mul(rd, d.inv_e_rd);
+    const F cos_h = L::mul(b.e_v[k], inv_e);
     b.cos_h[k] = L::select(L::gt(cos_h, one), one,
                            L::select(L::lt(cos_h, L::set1(-1.0f)), L::set1(-1.0f), cos_h));
-    b.sin_h[k] = L::mul(dot3(e, sl.u), inv_e);
+    b.sin_h[k] = L::mul(b.e_u[k], inv_e);
     if (j.thickness_eye > 0.0f) {
+        const Vec3 ray = {b.ray_x[k], b.ray_y[k], L::set1(-1.0f)};
         const F sample_dist = L::div(one, rd);
         const Vec3 sample = scale3(ray, sample_dist);
         const F back = L::add(one, L::div(L::set1(j.thickness_eye), L::sqrt(dot3(sample, sample))));
@@ -177,20 +246,29 @@ inline void fetch_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
         const F cos_b = L::mul(dot3(db, px.v), inv_db);
         b.cos_b[k] = L::select(L::gt(cos_b, one), one,
                                L::select(L::lt(cos_b, L::set1(-1.0f)), L::set1(-1.0f), cos_b));
-        b.a_back[k] = L::mul(dot3(db, sl.u), inv_db); // sin_b until pass 2
+        b.a_back[k] = L::mul(dot3(db, sl.u), inv_db); // sin_b until pass 3
     }
 }
 
-// Pass 2, in step order: where the horizon rises (its cosine's running maximum over occluders).
-inline void rise_step(StepBatch& b, int k, F& cos_cur) {
-    b.rises[k] = L::mand(b.occluder[k], L::gt(b.cos_h[k], cos_cur));
+// Pass 2, in step order: where the horizon rises (its cosine's running maximum over occluders
+// within R), with the exact values taken only where some lane may rise.
+inline void rise_step(const HorizonJob& j, const PixelFrame& px, const Slice& sl, StepBatch& b,
+                      int k, F& cos_cur) {
+    b.exact[k] = L::any(may_rise(j, b, k, cos_cur));
+    if (!b.exact[k]) {
+        b.rises[k] = L::lt(cos_cur, cos_cur); // none (cos_cur is never NaN)
+        return;
+    }
+    exact_step(j, px, sl, b, k);
+    const M occluder = L::mand(b.above[k], L::lt(b.t[k], L::set1(j.radius)));
+    b.rises[k] = L::mand(occluder, L::gt(b.cos_h[k], cos_cur));
     cos_cur = L::select(b.rises[k], b.cos_h[k], cos_cur);
 }
 
 // Pass 3: the arc measures a(h) of the horizon (and of the slab's back), only for the steps where
 // it rises in some lane: no other lane's a is ever read.
 inline void arc_step(const HorizonJob& j, const Slice& sl, bool positive, StepBatch& b, int k) {
-    if (!L::any(b.rises[k])) return;
+    if (!b.exact[k] || !L::any(b.rises[k])) return;
     const F h_abs = det::acos<L>(b.cos_h[k]);
     b.a[k] =
         arc_measure(positive ? h_abs : L::neg(h_abs), b.cos_h[k], b.sin_h[k], sl.cos_g, sl.sin_g);
@@ -201,24 +279,29 @@ inline void arc_step(const HorizonJob& j, const Slice& sl, bool positive, StepBa
     }
 }
 
-// Pass 4, in step order: the arc each rise hides, weighted by w at the hidden arc's distance.
+// Pass 4, in step order: the arc each rise hides, weighted by w at the hidden arc's distance, the
+// mean of this step's t and the previous fetched step's (recomputed from its e^2 and rd: the same
+// bits the reference carries).
 inline void occlusion_step(const HorizonJob& j, const StepBatch& b, int k, Side& side) {
     const F zero = L::zero(), half = L::set1(0.5f);
-    const F t = b.t[k];
-    const F t_before = L::select(L::lt(side.t_prev, t), side.t_prev, t);
-    side.t_prev = L::select(b.fetched[k], t, side.t_prev);
-    const M m = b.rises[k];
-    if (!L::any(m)) return;
-    const F a = b.a[k];
-    F a_low = side.a_cur;
-    if (j.thickness_eye > 0.0f)
-        a_low = L::select(L::gt(b.cos_b[k], side.cos_cur),
-                          L::select(L::lt(b.cos_b[k], b.cos_h[k]), b.a_back[k], a), a_low);
-    const F t_hit = L::mul(half, L::add(t_before, t));
-    const F contribution = L::mul(occlusion_falloff(j, t_hit), L::sub(a_low, a));
-    side.occluded = L::add(side.occluded, L::select(m, contribution, zero));
-    side.cos_cur = L::select(m, b.cos_h[k], side.cos_cur);
-    side.a_cur = L::select(m, a, side.a_cur);
+    if (b.exact[k] && L::any(b.rises[k])) {
+        const M m = b.rises[k];
+        const F t = b.t[k];
+        const F t_prev = sample_distance(side.e2_prev, side.rd_prev).t;
+        const F t_before = L::select(L::lt(t_prev, t), t_prev, t);
+        const F a = b.a[k];
+        F a_low = side.a_cur;
+        if (j.thickness_eye > 0.0f)
+            a_low = L::select(L::gt(b.cos_b[k], side.cos_cur),
+                              L::select(L::lt(b.cos_b[k], b.cos_h[k]), b.a_back[k], a), a_low);
+        const F t_hit = L::mul(half, L::add(t_before, t));
+        const F contribution = L::mul(occlusion_falloff(j, t_hit), L::sub(a_low, a));
+        side.occluded = L::add(side.occluded, L::select(m, contribution, zero));
+        side.cos_cur = L::select(m, b.cos_h[k], side.cos_cur);
+        side.a_cur = L::select(m, a, side.a_cur);
+    }
+    side.e2_prev = L::select(b.fetched[k], b.e2[k], side.e2_prev);
+    side.rd_prev = L::select(b.fetched[k], b.rd[k], side.rd_prev);
 }
 
 // One group of L::kWidth pixels of row y from x0.
@@ -293,8 +376,8 @@ inline F group_ao(const HorizonJob& j, int x0, int y) {
             }
             F cos_scan[2] = {sides[0].cos_cur, sides[1].cos_cur};
             for (int k = 0; k < count; ++k) {
-                rise_step(batch[0], k, cos_scan[0]);
-                rise_step(batch[1], k, cos_scan[1]);
+                rise_step(j, px, slice, batch[0], k, cos_scan[0]);
+                rise_step(j, px, slice, batch[1], k, cos_scan[1]);
             }
             for (int k = 0; k < count; ++k) {
                 arc_step(j, slice, true, batch[0], k);

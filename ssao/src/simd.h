@@ -42,6 +42,7 @@ struct Lanes {
     static M ge(F a, F b) { return _mm_cmpge_ps(a, b); }
     static M mand(M a, M b) { return _mm_and_ps(a, b); }
     static M mnot(M a) { return _mm_xor_ps(a, _mm_castsi128_ps(_mm_set1_epi32(-1))); }
+    static M mor(M a, M b) { return _mm_or_ps(a, b); }
     static bool any(M m) { return _mm_movemask_ps(m) != 0; }
     static F select(M m, F a, F b) { return _mm_blendv_ps(b, a, m); }
     static I to_int(F a) { return _mm_cvttps_epi32(a); }
@@ -102,6 +103,7 @@ struct Lanes {
     static M ge(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
     static M mand(M a, M b) { return _mm256_and_ps(a, b); }
     static M mnot(M a) { return _mm256_xor_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(-1))); }
+    static M mor(M a, M b) { return _mm256_or_ps(a, b); }
     static bool any(M m) { return _mm256_movemask_ps(m) != 0; }
     static F select(M m, F a, F b) { return _mm256_blendv_ps(b, a, m); }
     static I to_int(F a) { return _mm256_cvttps_epi32(a); }
@@ -175,6 +177,7 @@ struct Lanes {
     static M ge(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
     static M mand(M a, M b) { return M(a & b); }
     static M mnot(M a) { return M(~a); }
+    static M mor(M a, M b) { return M(a | b); }
     static bool any(M m) { return m != 0; }
     static F select(M m, F a, F b) { return _mm512_mask_blend_ps(m, b, a); }
     // maskz forms here and below: GCC 12's unmasked intrinsics start from a self-initialised
@@ -242,6 +245,7 @@ struct Lanes {
     static M ge(F a, F b) { return vcgeq_f32(a, b); }
     static M mand(M a, M b) { return vandq_u32(a, b); }
     static M mnot(M a) { return vmvnq_u32(a); }
+    static M mor(M a, M b) { return vorrq_u32(a, b); }
     static bool any(M m) { return vmaxvq_u32(m) != 0; }
     static F select(M m, F a, F b) { return vbslq_f32(m, a, b); }
     // Truncation toward zero as _mm_cvttps_epi32, including its INT32_MIN for NaN and for

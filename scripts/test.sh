@@ -1,14 +1,26 @@
 #!/usr/bin/env bash
 # README command (2): the whole test suite. Installs what it needs, then runs each stage; any
-# failure stops it with a non-zero exit. Stages: the Release build and its ctest suite (with the
-# Python module's pytest suite), the installed package with the C++ and Python example projects,
-# the determinism matrix, the sanitizers, and the aarch64 build under emulation against the same
-# goldens.
+# failure stops it with a non-zero exit. Stages: the formatting check, the Release build and its
+# ctest suite (with the Python module's pytest suite), the installed package with the C++ and
+# Python example projects, the determinism matrix, the sanitizers, and the aarch64 build under
+# emulation against the same goldens.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
 jobs=$(nproc)
 stage() { echo; echo "=== $* ==="; }
+
+stage "formatting: every tracked C++ source as .clang-format gives it (clang-format 14)"
+# The tracked files in a git checkout; in an unpacked source tree, every source outside build trees.
+sources() {
+  if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+    git ls-files -z '*.cpp' '*.h' '*.inl'
+  else
+    find . -path './build*' -prune -o \( -name '*.cpp' -o -name '*.h' -o -name '*.inl' \) -print0
+  fi
+}
+sources | xargs -0 clang-format --dry-run --Werror
+echo "clang-format: $(sources | tr -cd '\0' | wc -c) files clean"
 
 stage "g++ Release build + full test suite"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -209,9 +209,9 @@ inline M may_rise(const HorizonJob& j, const StepBatch& b, int k, F cos_cur) {
     const F e_v2 = L::mul(e_v, e_v), c2e2 = L::mul(L::mul(cos_cur, cos_cur), e2);
     const M squares_ok = L::gt(c2e2, L::set1(1e-30f));
     // c >= 0: e . v <= 0, or (e . v)^2 < c^2 e^2 (1 - margin).
-    const M below_pos = L::mor(
-        L::le(e_v, zero),
-        L::mand(squares_ok, L::lt(e_v2, L::mul(c2e2, L::set1(1.0f - kRuleOutMargin)))));
+    const M below_pos =
+        L::mor(L::le(e_v, zero),
+               L::mand(squares_ok, L::lt(e_v2, L::mul(c2e2, L::set1(1.0f - kRuleOutMargin)))));
     // c < 0: e . v < 0 and (e . v)^2 > c^2 e^2 (1 + margin).
     const M below_neg =
         L::mand(L::lt(e_v, zero),

@@ -1,5 +1,6 @@
 """Records the example project's goldens: the one deliberate way to write them (the tests never
-do). Refuses to replace existing goldens unless --overwrite is given; review the diff after.
+do). Refuses to replace existing goldens unless --overwrite is given, which rewrites only the
+files whose buffer changed; review the diff after.
 
     PYTHONPATH=build/python python3 examples/python/record_goldens.py [--overwrite] [CASE ...]
 """
@@ -17,6 +18,9 @@ unknown = set(a.cases) - set(CASES)
 if unknown:
     ap.error(f"unknown case {', '.join(sorted(unknown))}")
 for name in a.cases or CASES:
-    for path in ssao.testing.record_golden(render_case(name), golden_prefix(name),
-                                           overwrite=a.overwrite):
+    written = ssao.testing.record_golden(render_case(name), golden_prefix(name),
+                                         overwrite=a.overwrite)
+    for path in written:
         print("wrote", path)
+    if not written:
+        print(f"{name}: unchanged")

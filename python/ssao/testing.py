@@ -17,6 +17,7 @@ refuses to replace an existing file unless overwrite=True.
 
 import math
 import os
+import tempfile
 
 from . import _ssao
 
@@ -84,11 +85,13 @@ def assert_matches_golden(frame, golden_prefix, tolerance=0, *, buffers=BUFFERS,
 
 
 def record_golden(frame, golden_prefix, *, buffers=BUFFERS, overwrite=False):
-    """Writes the golden files of `frame` (GOLDEN_PREFIX.<buffer>.exr); returns their paths.
+    """Writes the golden files of `frame` (GOLDEN_PREFIX.<buffer>.exr); returns the paths written.
 
     Refuses (FileExistsError, nothing written) when any of them exists, unless overwrite=True.
-    Creates the golden's folder. Call it from a deliberate step (a script, a make target), never
-    from a test.
+    With overwrite=True a golden whose every float bit already equals the frame's buffer is left
+    as it is (not rewritten, so a review sees only the buffers that changed) and is not in the
+    returned list. Creates the golden's folder. Call it from a deliberate step (a script, a make
+    target), never from a test.
     """
     goldens = golden_paths(golden_prefix, buffers)
     existing = [p for p in goldens.values() if os.path.exists(p)]
@@ -98,9 +101,17 @@ def record_golden(frame, golden_prefix, *, buffers=BUFFERS, overwrite=False):
     folder = os.path.dirname(os.fspath(golden_prefix))
     if folder:
         os.makedirs(folder, exist_ok=True)
-    for b, path in goldens.items():
-        _ssao._write_buffer_exr(frame, b, path)
-    return list(goldens.values())
+    written = []
+    with tempfile.TemporaryDirectory() as scratch:
+        for b, path in goldens.items():
+            if os.path.exists(path):
+                matched, _ = _ssao._check_buffer(frame, b, path, None,
+                                                 os.path.join(scratch, f"{b}.diff.exr"))
+                if matched:
+                    continue
+            _ssao._write_buffer_exr(frame, b, path)
+            written.append(path)
+    return written
 
 
 def _checked_buffers(buffers):

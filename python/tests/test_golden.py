@@ -100,6 +100,21 @@ def test_recording_never_overwrites_unless_told(frame, tmp_path):
     assert_matches_golden(other, tmp_path / "scene", output=tmp_path / "out")
 
 
+def test_overwriting_rewrites_only_the_buffers_that_changed(frame, tmp_path):
+    record_golden(frame, tmp_path / "scene")
+    stamps = {b: os.stat(tmp_path / f"scene.{b}.exr").st_mtime_ns for b in FILES}
+    for b in FILES:  # a recognisable old time, so that a rewrite cannot go unnoticed
+        os.utime(tmp_path / f"scene.{b}.exr", ns=(stamps[b] - 10**9, stamps[b] - 10**9))
+    assert record_golden(frame, tmp_path / "scene", overwrite=True) == []
+    for b in FILES:
+        assert os.stat(tmp_path / f"scene.{b}.exr").st_mtime_ns == stamps[b] - 10**9
+    frame.ao.view(np.uint32)[3, 4] ^= 1  # one bit of one buffer
+    written = record_golden(frame, tmp_path / "scene", overwrite=True)
+    assert written == [str(tmp_path / "scene.ao.exr")]
+    assert_matches_golden(frame, tmp_path / "scene", output=tmp_path / "out")
+    assert not list(tmp_path.glob("*.diff.exr"))
+
+
 def test_missing_goldens_and_bad_arguments(frame, tmp_path):
     with pytest.raises(AssertionError, match=r"no golden .*scene.depth.exr.*record_golden"):
         assert_matches_golden(frame, tmp_path / "scene", output=tmp_path / "out")

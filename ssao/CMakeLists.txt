@@ -6,6 +6,7 @@ add_library(ssao_ssao
   src/seed_reference.cpp
   src/horizon_method.cpp
   src/horizon_reference.cpp
+  src/spread_reference.cpp
   src/blur_reference.cpp
   src/path_scalar.cpp
   src/pipeline.cpp)

@@ -190,65 +190,28 @@ Grid level_zero(const MethodInputs& in, int scale, SsaoWorkspace::HorizonPlanes&
             ws.ndc_y_inv_p11.data()};
 }
 
-// A 2x2-block grid's AO spread to the image's pixels. A foreground pixel mixes the four grid
-// pixels around its centre with bilinear weights ((3/4 or 1/4) per axis: grid centres lie at odd
-// image positions), keeping those whose plane predicts the pixel's rd within kSpreadTolerance of
-// it (so neither depth edges nor creases are crossed); where none does, it takes the one that
-// predicts it best. Scalar, the same code on every path. (ssao_report methods, 3 x 16 on 2x2
-// blocks at 1280x720: tolerances 0.0005 to 0.002 are within 0.0004 RMSE of each other on every
-// mesh; 0.03 and no test at all cost up to 0.003 on the Cornell box, whose walls meet at creases.)
+// A 2x2-block grid's AO spread to the image's pixels (spread_reference.cpp), with the spread
+// tolerance below. (ssao_report methods, 3 x 16 on 2x2 blocks at 1280x720: tolerances 0.0005 to
+// 0.002 are within 0.0004 RMSE of each other on every mesh; 0.03 and no test at all cost up to
+// 0.003 on the Cornell box, whose walls meet at creases.)
 constexpr float kSpreadTolerance = 0.002f;
-void spread_blocks(const FloatPlane& grid_ao, const FloatPlane& surface, const FloatPlane& rd,
-                   int threads, FloatPlane& out) {
-    const int W = rd.width(), H = rd.height(), w = grid_ao.width(), h = grid_ao.height();
-    parallel_chunks(threads, H, kRowGrain, [&](int y0, int y1) {
-        for (int y = y0; y < y1; ++y) {
-            const float* r = rd.row(y);
-            float* o = out.row(y);
-            const int gy0 = (y - 1) >> 1; // floor((y - 1) / 2): the grid row below the centre
-            const float wy0 = (y & 1) ? 0.75f : 0.25f;
-            const int rows[2] = {std::max(gy0, 0), std::min(gy0 + 1, h - 1)};
-            // The pixel's centre from each grid centre, in grid pixels: (y + 1/2 - (2 gy + 1)) / 2.
-            const float oy[2] = {(float(y) - float(2 * rows[0]) - 0.5f) * 0.5f,
-                                 (float(y) - float(2 * rows[1]) - 0.5f) * 0.5f};
-            const float wy[2] = {wy0, 1.0f - wy0};
-            for (int x = 0; x < W; ++x) {
-                const float centre = r[x];
-                if (!(centre > 0.0f)) {
-                    o[x] = 1.0f;
-                    continue;
-                }
-                const int gx0 = (x - 1) >> 1;
-                const float wx0 = (x & 1) ? 0.75f : 0.25f;
-                const int cols[2] = {std::max(gx0, 0), std::min(gx0 + 1, w - 1)};
-                const float ox[2] = {(float(x) - float(2 * cols[0]) - 0.5f) * 0.5f,
-                                     (float(x) - float(2 * cols[1]) - 0.5f) * 0.5f};
-                const float wx[2] = {wx0, 1.0f - wx0};
-                const float limit = kSpreadTolerance * centre;
-                float sum = 0.0f, weight = 0.0f, best_error = 0.0f, best_ao = 1.0f;
-                bool have_best = false;
-                for (int j = 0; j < 2; ++j)
-                    for (int i = 0; i < 2; ++i) {
-                        const float* t = surface.row(rows[j]) + 4 * size_t(cols[i]);
-                        if (!(t[0] > 0.0f)) continue;
-                        const float predicted = (t[0] + t[1] * ox[i]) + t[2] * oy[j];
-                        const float error = std::fabs(predicted - centre);
-                        const float ao = grid_ao.row(rows[j])[cols[i]];
-                        if (error <= limit) {
-                            sum = sum + (wx[i] * wy[j]) * ao;
-                            weight = weight + wx[i] * wy[j];
-                        }
-                        if (!have_best || error < best_error) {
-                            have_best = true;
-                            best_error = error;
-                            best_ao = ao;
-                        }
-                    }
-                o[x] = weight > 0.0f ? sum / weight : best_ao;
-            }
-            for (size_t x = size_t(W); x < out.stride(); ++x) o[x] = 1.0f;
-        }
-    });
+void spread_blocks(const MethodInputs& in, const FloatPlane& grid_ao, const FloatPlane& surface,
+                   const FloatPlane& rd, FloatPlane& out) {
+    SpreadJob j;
+    j.rd = rd.data();
+    j.out = out.data();
+    j.stride = rd.stride();
+    j.width = rd.width();
+    j.height = rd.height();
+    j.grid_ao = grid_ao.data();
+    j.grid_ao_stride = grid_ao.stride();
+    j.grid_surface = surface.data();
+    j.grid_surface_stride = surface.stride();
+    j.grid_width = grid_ao.width();
+    j.grid_height = grid_ao.height();
+    j.tolerance = kSpreadTolerance;
+    const SpreadRowsFn rows = in.path.spread_rows;
+    parallel_chunks(in.threads, j.height, kRowGrain, [&](int y0, int y1) { rows(j, y0, y1); });
 }
 
 } // namespace
@@ -325,7 +288,7 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     });
     if (scale == 1) return;
     out.resize(W, H);
-    spread_blocks(grid_out, surface, ws.horizon.rd, in.threads, out);
+    spread_blocks(in, grid_out, surface, ws.horizon.rd, out);
 }
 
 } // namespace ssao::detail

@@ -108,6 +108,25 @@ struct PlaneBlurJob {
     float tolerance;
 };
 
+// The horizon method's spread of a 2x2-block grid's AO to the image's pixels (spread_reference.cpp,
+// spread_simd.inl): a foreground pixel mixes the four grid pixels around its centre with bilinear
+// weights, keeping those whose plane predicts its rd within tolerance * rd; where none does, it
+// takes the one that predicts it best. Background pixels and the row padding get 1.
+struct SpreadJob {
+    const float* rd; // the image's 1 / eye distance (0 for background, also in the row padding)
+    float* out;      // AO, the same stride
+    size_t stride;
+    int width, height;
+    // The grid (grid_width x grid_height): its AO, and its surface texels (rd, slope_x, slope_y
+    // per grid pixel, 0; HorizonJob::surface's level 0), each with its own row stride in floats.
+    const float* grid_ao;
+    size_t grid_ao_stride;
+    const float* grid_surface;
+    size_t grid_surface_stride;
+    int grid_width, grid_height;
+    float tolerance;
+};
+
 // Rows [y0, y1) of raw AO.
 // Columns [x0, x1) of rows [y0, y1): x0 and x1 multiples of kSeedColumnBlock or x1 the width, so
 // that no SIMD group straddles two blocks (interleaved groups x lanes: at most 8 x 16).
@@ -119,6 +138,8 @@ using HorizonRowsFn = void (*)(const HorizonJob&, int x0, int x1, int y0, int y1
 using BlurRowsFn = void (*)(const BlurJob&, int y0, int y1);
 // Rows [y0, y1) of the plane-aware blur, job.in to job.out (whole images).
 using PlaneBlurRowsFn = void (*)(const PlaneBlurJob&, int y0, int y1);
+// Rows [y0, y1) of the image.
+using SpreadRowsFn = void (*)(const SpreadJob&, int y0, int y1);
 
 // Everything one SIMD path runs. Every path's table gives the scalar reference's bits.
 struct PathFunctions {
@@ -126,6 +147,7 @@ struct PathFunctions {
     HorizonRowsFn horizon_rows;
     BlurRowsFn blur_h, blur_v;
     PlaneBlurRowsFn blur_plane;
+    SpreadRowsFn spread_rows;
 };
 extern const PathFunctions kScalarFunctions; // path_scalar.cpp: the references
 extern const PathFunctions kSse41Functions;  // path_sse41.cpp
@@ -136,6 +158,7 @@ extern const PathFunctions kNeonFunctions;   // path_neon.cpp (aarch64; the thre
 // The scalar references, the oracles of the SIMD twins.
 void seed_rows_reference(const SeedJob&, int x0, int x1, int y0, int y1);
 void horizon_rows_reference(const HorizonJob&, int x0, int x1, int y0, int y1);
+void spread_rows_reference(const SpreadJob&, int y0, int y1);
 void blur_h_reference(const BlurJob&, int y0, int y1);
 void blur_v_reference(const BlurJob&, int y0, int y1);
 void blur_plane_reference(const PlaneBlurJob&, int y0, int y1);

@@ -4,7 +4,9 @@
 #include "blur_simd.inl"
 #include "horizon_simd.inl"
 #include "seed_simd.inl"
+#include "spread_simd.inl"
 
 namespace ssao::detail {
-extern const PathFunctions kNeonFunctions = {seed_rows, horizon_rows, blur_h, blur_v, blur_plane};
+extern const PathFunctions kNeonFunctions = {seed_rows, horizon_rows, blur_h,
+                                             blur_v,    blur_plane,   spread_rows};
 } // namespace ssao::detail

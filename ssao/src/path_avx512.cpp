@@ -3,6 +3,7 @@
 // GCC 12 warns about _mm512_undefined_ps() inside its own intrinsics headers (GCC bug 105593).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized" // the same, at -O2
 #endif
 #define SSAO_ISA_AVX512
 #include "blur_simd.inl"

@@ -278,6 +278,7 @@ void run_horizon_method(const MethodInputs& in, FloatPlane& out, SsaoWorkspace& 
     j.inv_lod_pixels = inv_lod_pixels;
     for (int l = 0; l <= HorizonJob::kMaxLod; ++l)
         j.lod_base_row[l] = float(2 * Hp - ((2 * Hp) >> l));
+    j.lod_pyramid_rows = float(2 * Hp);
     const HorizonRowsFn rows = in.path.horizon_rows;
     const std::vector<TileRect> tiles = morton_tiles(w, h, kTileWidth, kTileHeight);
     parallel_chunks(in.threads, int(tiles.size()), 1, [&](int t0, int t1) {

@@ -152,15 +152,23 @@ inline void fetch_step(const HorizonJob& j, const PixelFrame& px, const Slice& s
     const F ratio = L::mul(offset, L::set1(j.inv_lod_pixels));
     // Level 0 in every lane (the steps near the pixel) is the full-resolution fetch, bit for bit.
     if (j.lod_levels > 0 && L::any(L::ge(ratio, one))) {
-        F size = one, inv_size = one, base = zero;
-        float threshold = 1.0f;
-        for (int l = 1; l <= j.lod_levels; ++l) {
-            const M coarser = L::ge(ratio, L::set1(threshold));
-            size = L::select(coarser, L::mul(size, L::set1(2.0f)), size);
-            inv_size = L::select(coarser, L::mul(inv_size, half), inv_size);
-            base = L::select(coarser, L::set1(j.lod_base_row[l]), base);
-            threshold = threshold * 2.0f;
-        }
+        // The reference's level, the number of thresholds 2^(l-1) <= ratio up to lod_levels, is
+        // floor(log2 ratio) + 1 for ratio >= 1: the exponent field of ratio (ratio >= 1 is
+        // normal) plus one, clamped. 2^l and 2^-l are built from their exponent fields, and level
+        // l's first row 2 H' - 2 H' / 2^l (padded_rows) is exact in float, so every value is the
+        // reference's.
+        const F exponent_plus_one =
+            L::from_int(L::iadd(L::isrl<23>(L::bits(ratio)), L::iset1(uint32_t(1 - 127))));
+        const F max_level = L::set1(float(j.lod_levels));
+        const F level =
+            L::select(L::lt(ratio, one), zero,
+                      L::select(L::gt(exponent_plus_one, max_level), max_level, exponent_plus_one));
+        // 2^l has the exponent field 127 + l, 2^-l 127 - l = 127 ^ l (l <= kMaxLod < 128).
+        const I l_field = L::imul(L::to_int(level), L::iset1(1u << 23));
+        const F size = L::from_bits(L::iadd(l_field, L::iset1(127u << 23)));
+        const F inv_size = L::from_bits(L::ixor(l_field, L::iset1(127u << 23)));
+        const F rows = L::set1(j.lod_pyramid_rows);
+        const F base = L::sub(rows, L::mul(rows, inv_size));
         column = L::floor(L::mul(tx, inv_size));
         const F level_row = L::floor(L::mul(ty, inv_size));
         row = L::add(base, level_row);

@@ -77,6 +77,7 @@ struct HorizonJob {
     int lod_levels;
     float inv_lod_pixels;
     float lod_base_row[kMaxLod + 1];
+    float lod_pyramid_rows; // 2 H' (padded_rows): lod_base_row[l] = 2 H' - 2 H' / 2^l, exact
 };
 
 struct BlurJob {

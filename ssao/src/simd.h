@@ -46,6 +46,8 @@ struct Lanes {
     static bool any(M m) { return _mm_movemask_ps(m) != 0; }
     static F select(M m, F a, F b) { return _mm_blendv_ps(b, a, m); }
     static I to_int(F a) { return _mm_cvttps_epi32(a); }
+    static I bits(F a) { return _mm_castps_si128(a); } // reinterpreted, both ways
+    static F from_bits(I a) { return _mm_castsi128_ps(a); }
     static I imul_add(I a, int s, I b) {
         return _mm_add_epi32(_mm_mullo_epi32(a, _mm_set1_epi32(s)), b);
     }
@@ -107,6 +109,8 @@ struct Lanes {
     static bool any(M m) { return _mm256_movemask_ps(m) != 0; }
     static F select(M m, F a, F b) { return _mm256_blendv_ps(b, a, m); }
     static I to_int(F a) { return _mm256_cvttps_epi32(a); }
+    static I bits(F a) { return _mm256_castps_si256(a); }
+    static F from_bits(I a) { return _mm256_castsi256_ps(a); }
     static I imul_add(I a, int s, I b) {
         return _mm256_add_epi32(_mm256_mullo_epi32(a, _mm256_set1_epi32(s)), b);
     }
@@ -183,6 +187,8 @@ struct Lanes {
     // maskz forms here and below: GCC 12's unmasked intrinsics start from a self-initialised
     // "undefined" register, which -Wuninitialized reports once inlined.
     static I to_int(F a) { return _mm512_maskz_cvttps_epi32(M(0xffff), a); }
+    static I bits(F a) { return _mm512_castps_si512(a); }
+    static F from_bits(I a) { return _mm512_castsi512_ps(a); }
     static I imul_add(I a, int s, I b) {
         return _mm512_add_epi32(_mm512_mullo_epi32(a, _mm512_set1_epi32(s)), b);
     }
@@ -250,6 +256,8 @@ struct Lanes {
     static F select(M m, F a, F b) { return vbslq_f32(m, a, b); }
     // Truncation toward zero as _mm_cvttps_epi32, including its INT32_MIN for NaN and for
     // |a| >= 2^31 (where -2^31 itself converts to INT32_MIN either way).
+    static I bits(F a) { return vreinterpretq_s32_f32(a); }
+    static F from_bits(I a) { return vreinterpretq_f32_s32(a); }
     static I to_int(F a) {
         const M in_range = vcaltq_f32(a, vdupq_n_f32(2147483648.0f)); // |a| < 2^31, false for NaN
         return vbslq_s32(in_range, vcvtq_s32_f32(a), vdupq_n_s32(INT32_MIN));

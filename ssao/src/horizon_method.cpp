@@ -58,6 +58,41 @@ inline void nearest_child_texel(const FloatPlane& src, int child_row0, int child
     t[2] = best[2] * slope_scale;
 }
 
+// Grid pixel (x, y) of the 2x2 blocks from the image's rd: nearest_child_texel of the image's
+// texels (rd, for_each_slope_row's slopes) with half_child 1/2 and slope_scale 2, computed from rd
+// directly, with the slopes of the nearest pixel only (the same expressions, so the same bits,
+// without a full-resolution texel plane).
+inline void nearest_pixel_texel(const FloatPlane& rd, int x, int y, float* t) {
+    const int W = rd.width(), H = rd.height();
+    t[0] = t[1] = t[2] = t[3] = 0.0f;
+    int bx = -1, by = -1;
+    float best = 0.0f, dx = 0.0f, dy = 0.0f;
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            const int cx = 2 * x + i, cy = 2 * y + j;
+            if (cx >= W || cy >= H) continue;
+            const float c = rd.row(cy)[cx];
+            if (c > 0.0f && (bx < 0 || c > best)) {
+                best = c;
+                bx = cx, by = cy;
+                dx = i == 0 ? 0.5f : -0.5f;
+                dy = j == 0 ? 0.5f : -0.5f;
+            }
+        }
+    if (bx < 0) return;
+    const float* r = rd.row(by);
+    const float left = bx > 0 ? r[bx - 1] : 0.0f, right = bx + 1 < W ? r[bx + 1] : 0.0f;
+    const float below = by > 0 ? rd.row(by - 1)[bx] : 0.0f;
+    const float above = by + 1 < H ? rd.row(by + 1)[bx] : 0.0f;
+    const float slope_x = slope_between(left, best, right);
+    const float slope_y = slope_between(below, best, above);
+    const float centre = (best + slope_x * dx) + slope_y * dy;
+    if (!(centre > 0.0f)) return; // the plane leaves the view before the centre
+    t[0] = centre;
+    t[1] = slope_x * 2.0f;
+    t[2] = slope_y * 2.0f;
+}
+
 // Level l (texels of 2^l x 2^l grid pixels) from level l - 1. Slopes stay per grid pixel, and
 // the parent centre minus a child centre is 2^(l-1) (1/2 - i) for child column (row) i.
 void build_level(FloatPlane& surface, int W, int H, int level, int threads) {
@@ -129,19 +164,17 @@ Grid level_zero(const MethodInputs& in, int scale, SsaoWorkspace::HorizonPlanes&
     const Projection& proj = in.projection;
     const int W = g.width(), H = g.height();
     inverse_eye_distance_plane(g, proj, in.threads, ws.rd);
-    FloatPlane& pixels = scale == 1 ? surface_level0_rows : ws.pixel_surface;
-    if (scale != 1) pixels.resize(4 * W, H);
-    for_each_slope_row(ws.rd, in.threads, [&](int y, const float* dx, const float* dy) {
-        const float* rd = ws.rd.row(y);
-        float* texel = pixels.row(y);
-        for (int x = 0; x < W; ++x, texel += 4) {
-            texel[0] = rd[x];
-            texel[1] = dx[x];
-            texel[2] = dy[x];
-            texel[3] = 0.0f;
-        }
-    });
     if (scale == 1) {
+        for_each_slope_row(ws.rd, in.threads, [&](int y, const float* dx, const float* dy) {
+            const float* rd = ws.rd.row(y);
+            float* texel = surface_level0_rows.row(y);
+            for (int x = 0; x < W; ++x, texel += 4) {
+                texel[0] = rd[x];
+                texel[1] = dx[x];
+                texel[2] = dy[x];
+                texel[3] = 0.0f;
+            }
+        });
         ws.ndc_y_inv_p11.resize(size_t(H));
         for (int y = 0; y < H; ++y) { // the seed method's expression (seed_reference.cpp)
             const float v_tex = (float(y) + 0.5f) / float(H);
@@ -164,7 +197,7 @@ Grid level_zero(const MethodInputs& in, int scale, SsaoWorkspace::HorizonPlanes&
             float* dist = ws.grid_eye_distance.row(y);
             for (int x = 0; x < w; ++x, texel += 4) {
                 // Slopes per grid pixel: twice those per image pixel (exact).
-                nearest_child_texel(pixels, 0, W, H, x, y, 0.5f, 2.0f, texel);
+                nearest_pixel_texel(ws.rd, x, y, texel);
                 dist[x] = texel[0] > 0.0f ? 1.0f / texel[0] : background;
             }
             for (size_t x = size_t(w); x < ws.grid_eye_distance.stride(); ++x) dist[x] = 1.0f;

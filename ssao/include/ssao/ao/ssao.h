@@ -28,12 +28,12 @@ struct SsaoWorkspace {
     std::vector<float> seed_noise_rows; // the seed method's noise tile repeated along a row
     // The horizon method's surface texels (inverse eye distance and its slopes per grid pixel, 4
     // floats each: a plane 4 w wide), the inverse eye distances they are made from, and the NDC
-    // of the grid's rows; at half resolution also the pixels' texels, the grid's eye distances,
-    // its NDC per column and its AO. Allocated only when the method runs.
+    // of the grid's rows; at half resolution also the grid's eye distances, its NDC per column
+    // and its AO. Allocated only when the method runs.
     struct HorizonPlanes {
         FloatPlane surface, rd;
         std::vector<float> ndc_y_inv_p11;
-        FloatPlane pixel_surface, grid_eye_distance, grid_ao;
+        FloatPlane grid_eye_distance, grid_ao;
         std::vector<float> ndc_x_inv_p00;
     } horizon;
     // The plane-aware blur's inverse eye distance and its slopes per pixel.

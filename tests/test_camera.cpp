@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
@@ -58,8 +60,12 @@ std::vector<ssao::Camera> shared_view_cameras() {
         std::string line, text;
         while (std::getline(in, line))
             text += line.rfind("mesh", 0) == 0 ? "mesh = builtin:box\n" : line + "\n";
+        // Two test cases call this, and ctest runs them as parallel processes: each writes its
+        // own file and renames it into place, so neither reads a file the other is writing.
         const fs::path copy = dir / (std::string(name) + ".view");
-        std::ofstream(copy) << text;
+        const fs::path mine = dir / (std::string(name) + ".view." + std::to_string(getpid()));
+        std::ofstream(mine) << text;
+        fs::rename(mine, copy);
         cameras.push_back(ssao::load_scene(copy).camera);
     }
     return cameras;

@@ -107,7 +107,9 @@ fs::path work_dir() {
 
 ssao::test::ProcessResult run(const fs::path& program, const std::vector<std::string>& args) {
     REQUIRE(fs::exists(program));
-    return ssao::test::run_process(program, args, work_dir(), work_dir() / "log", 120);
+    // Output files per process: ctest runs this file's test cases in parallel.
+    return ssao::test::run_process(program, args, work_dir(),
+                                   work_dir() / ("log-" + std::to_string(getpid())), 120);
 }
 
 fs::path view_file() {

@@ -79,6 +79,9 @@ TEST_CASE("hard: SSAO thin occluders", "[hard][ssao]") {
 TEST_CASE("hard: SSAO samples with w near 0", "[hard][ssao]") {
     check_case(samples_near_eye);
 }
+TEST_CASE("hard: horizon method with every step on the tangent plane at bias 0", "[hard][ssao]") {
+    check_case(horizon_ties);
+}
 TEST_CASE("hard: 1x1, 1xN, Nx1 and odd widths", "[hard][sizes]") {
     check_case(odd_sizes);
 }

@@ -38,6 +38,7 @@ inline const std::vector<Entry>& all_cases() {
         {"ssao-background", background},
         {"ssao-thin-occluders", thin_occluders},
         {"ssao-w-near-zero", samples_near_eye},
+        {"ssao-horizon-ties", horizon_ties},
         {"sizes-odd", odd_sizes},
         {"sizes-8k", size_8k},
     };

@@ -403,4 +403,100 @@ inline Case samples_near_eye() {
     return c;
 }
 
+// ---------------------------------------------------------------------------------------------
+
+inline Case horizon_ties() {
+    Case c;
+    c.id = "ssao-horizon-ties";
+    c.group = "SSAO";
+    c.title = "Horizon method: every step on the pixel's own tangent plane, bias 0";
+    c.risk = "The horizon method's SIMD kernels take a step's square root and division only where "
+             "a test from products says some lane's horizon may rise. On a plane with bias 0 "
+             "every step lies on the tangent plane, so whether it is above it and whether it "
+             "raises the horizon is decided by the last bit of the scalar reference's quotients: "
+             "a rule-out that skipped one of those steps would change the bits of one path";
+    const int W = 128, H = 96;
+    const std::vector<SimdPath> paths = supported_paths();
+    struct Config {
+        const char* name;
+        float thickness, lod;
+        int resolution;
+    };
+    const Config configs[] = {{"3 x 16", 0.0f, 0.0f, 1},
+                              {"3 x 16, thickness 0.5 R", 0.5f, 0.0f, 1},
+                              {"3 x 16, coarse from 2 px", 0.0f, 2.0f, 1},
+                              {"3 x 16 on 2 x 2 blocks", 0.0f, 0.0f, 2}};
+    std::vector<std::vector<std::string>> rows;
+    size_t compared = 0, differing = 0;
+    for (const Config& k : configs) {
+        size_t config_dark = 0, config_px = 0;
+        double config_min = 1;
+        for (int angle = 0; angle <= 85; angle += 10) {
+            for (const int axis : {0, 1}) { // tilted about x, then about y
+                const double a = angle * 0.017453292519943295;
+                const double co = cos_deterministic(a), si = sin_deterministic(a);
+                const glm::dvec3 u =
+                    axis == 0 ? glm::dvec3(200, 0, 0) : glm::dvec3(200 * co, 0, -200 * si);
+                const glm::dvec3 v =
+                    axis == 0 ? glm::dvec3(0, 200 * co, -200 * si) : glm::dvec3(0, 200, 0);
+                const Mesh m =
+                    quad(glm::vec3(-u - v), glm::vec3(u - v), glm::vec3(u + v), glm::vec3(-u + v));
+                const Render r =
+                    render_scene(m, camera({0.1f, 0.2f, 3}, {0, 0, 0}, 60, 0.1f, 100, W, H));
+                SsaoParams p;
+                p.method = AoMethod::horizon;
+                p.occlusion.radius = 0.3f;
+                p.occlusion.bias = 0.0f;
+                p.horizon.slices = 3;
+                p.horizon.steps = 16;
+                p.horizon.thickness = k.thickness;
+                p.horizon.lod_pixels = k.lod;
+                p.horizon.resolution = k.resolution;
+                p.blur.mode = BlurMode::none;
+                const FloatPlane ref = compute_ao(r.g, r.proj, p, SimdPath::scalar, 1);
+                for (int y = 0; y < H; ++y)
+                    for (int x = 0; x < W; ++x)
+                        if (r.g.depth.at(x, y) < 1.0f) {
+                            ++config_px;
+                            config_dark += ref.at(x, y) < 1.0f;
+                            config_min = std::min(config_min, double(ref.at(x, y)));
+                        }
+                for (const SimdPath path : paths) {
+                    if (path == SimdPath::scalar) continue;
+                    for (const int threads : {2}) {
+                        const FloatPlane ao = compute_ao(r.g, r.proj, p, path, threads);
+                        for (int y = 0; y < H; ++y)
+                            for (int x = 0; x < W; ++x) {
+                                ++compared;
+                                differing +=
+                                    std::memcmp(&ao.at(x, y), &ref.at(x, y), sizeof(float)) != 0;
+                            }
+                    }
+                }
+            }
+        }
+        rows.push_back(
+            {k.name, fmt(double(config_px)),
+             fmt(100.0 * double(config_dark) / double(std::max<size_t>(config_px, 1))) + " %",
+             fmt(config_min)});
+    }
+    c.check("pixels compared with the scalar reference (every SIMD path, 2 threads)",
+            double(compared), ">=", 100000);
+    c.check("pixels whose bits differ from the scalar reference", double(differing), "==", 0);
+    std::string names;
+    for (const SimdPath path : paths)
+        if (path != SimdPath::scalar)
+            names += std::string(names.empty() ? "" : ", ") + to_string(path);
+    c.details = "A 400 x 400 plane through the target, tilted 0 .. 80 degrees in steps of 10 "
+                "about x and about y, seen from 3 units; radius 0.3, bias 0, falloff 1, no "
+                "blur, 128 x 96 pixels; paths " +
+                names +
+                " against the scalar reference. The planes' own AO (the scalar reference's) "
+                "below: with bias 0 the steps that round above the tangent plane count as "
+                "occluders, which is what the default bias (0.02 R) is for (test_horizon.cpp: "
+                "planes up to 85 degrees from the view do not occlude themselves at it).\n" +
+                table({"configuration", "plane px (all tilts)", "px with AO < 1", "min AO"}, rows);
+    return c;
+}
+
 } // namespace ssao::hard

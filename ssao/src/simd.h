@@ -206,15 +206,25 @@ struct Lanes {
     static F gather(const float* base, I idx, M m, F fallback) {
         return _mm512_mask_i32gather_ps(fallback, m, idx, base, 4);
     }
-    // Three gathers of the texels' first floats (gathers are cheap on AVX-512 parts).
+    // Sixteen 128-bit loads (lanes i, i + 4, i + 8, i + 12 share a register), then a 4x4
+    // transpose in each 128-bit block, as the AVX2 twin: on AMD's Zen cores three 16-lane gathers
+    // cost more than the loads and the shuffles.
     static void gather_texel3(const float* texels, I idx, F& a, F& b, F& c) {
-        const I at = _mm512_maskz_slli_epi32(M(0xffff), idx, 2);
-        const F none = _mm512_setzero_ps();
-        a = _mm512_mask_i32gather_ps(none, M(0xffff), at, texels, 4);
-        b = _mm512_mask_i32gather_ps(none, M(0xffff), _mm512_add_epi32(at, _mm512_set1_epi32(1)),
-                                     texels, 4);
-        c = _mm512_mask_i32gather_ps(none, M(0xffff), _mm512_add_epi32(at, _mm512_set1_epi32(2)),
-                                     texels, 4);
+        alignas(64) uint32_t i[16];
+        _mm512_store_si512(i, idx);
+        const auto row = [&](int k) {
+            const auto texel = [&](int lane) { return _mm_load_ps(texels + 4 * size_t(i[lane])); };
+            F r = _mm512_castps128_ps512(texel(k));
+            r = _mm512_insertf32x4(r, texel(k + 4), 1);
+            r = _mm512_insertf32x4(r, texel(k + 8), 2);
+            return _mm512_insertf32x4(r, texel(k + 12), 3);
+        };
+        const F r0 = row(0), r1 = row(1), r2 = row(2), r3 = row(3);
+        const F lo01 = _mm512_unpacklo_ps(r0, r1), lo23 = _mm512_unpacklo_ps(r2, r3);
+        const F hi01 = _mm512_unpackhi_ps(r0, r1), hi23 = _mm512_unpackhi_ps(r2, r3);
+        a = _mm512_shuffle_ps(lo01, lo23, _MM_SHUFFLE(1, 0, 1, 0));
+        b = _mm512_shuffle_ps(lo01, lo23, _MM_SHUFFLE(3, 2, 3, 2));
+        c = _mm512_shuffle_ps(hi01, hi23, _MM_SHUFFLE(1, 0, 1, 0));
     }
 };
 #elif defined(SSAO_ISA_NEON)

@@ -212,6 +212,9 @@ struct Lanes {
     static void gather_texel3(const float* texels, I idx, F& a, F& b, F& c) {
         alignas(64) uint32_t i[16];
         _mm512_store_si512(i, idx);
+        // The indices are read back from memory (the load ports are idle here): without this the
+        // compiler extracts them lane by lane with shuffles, which compete with the transpose.
+        __asm__("" : "+m"(i));
         const auto row = [&](int k) {
             const auto texel = [&](int lane) { return _mm_load_ps(texels + 4 * size_t(i[lane])); };
             F r = _mm512_castps128_ps512(texel(k));

@@ -1,15 +1,18 @@
 // ssao::core: the deterministic math (maximum errors against long double, the same bits in every
-// SIMD lane), the PRNG streams, the SIMD path names.
+// SIMD lane), the PRNG streams, the SIMD path names, the task hand-out.
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <thread>
 #include <vector>
 
 #include "ssao/core/det_math.h"
 #include "ssao/core/error.h"
+#include "ssao/core/parallel.h"
 #include "ssao/core/random.h"
 #include "ssao/core/simd_path.h"
 #include "ssao/core/tiles.h"
@@ -185,4 +188,41 @@ TEST_CASE("morton_tiles: cover every pixel once, in Morton order of the tiles", 
         CHECK(z[size_t(i)].y0 == expected[i][1]);
     }
     CHECK(ssao::morton_tiles(0, 5, 4, 4).empty());
+}
+
+TEST_CASE("TaskList and parallel_chunks hand out every task exactly once", "[core]") {
+    // Eight threads racing on two cores: both ends are taken from, and they must never overlap.
+    for (int count : {0, 1, 2, 3, 64, 1001}) {
+        INFO(count << " tasks");
+        ssao::TaskList list(count);
+        std::vector<std::atomic<int>> seen(size_t(count) + 1);
+        std::atomic<int> rejected{0}, out_of_range{0};
+        std::vector<std::thread> pool;
+        for (int t = 0; t < 8; ++t)
+            pool.emplace_back([&] {
+                for (int k = list.take(); k >= 0; k = list.take()) {
+                    if (k < count)
+                        seen[size_t(k)].fetch_add(1);
+                    else
+                        out_of_range.fetch_add(1);
+                }
+                rejected.fetch_add(1);
+            });
+        for (std::thread& t : pool) t.join();
+        for (int k = 0; k < count; ++k) CHECK(seen[size_t(k)].load() == 1);
+        CHECK(rejected.load() == 8);
+        CHECK(out_of_range.load() == 0);
+        CHECK(list.take() == -1);
+    }
+    for (int threads : {1, 2, 8}) {
+        INFO(threads << " threads");
+        std::vector<std::atomic<int>> hit(1000);
+        std::atomic<int> bad_chunks{0}; // Catch2 assertions are not for worker threads
+        ssao::parallel_chunks(threads, 1000, 7, [&](int b, int e) {
+            if (e - b > 7 || b % 7 != 0) bad_chunks.fetch_add(1);
+            for (int i = b; i < e; ++i) hit[size_t(i)].fetch_add(1);
+        });
+        CHECK(bad_chunks.load() == 0);
+        for (const std::atomic<int>& h : hit) CHECK(h.load() == 1);
+    }
 }

@@ -7,7 +7,10 @@
 #include <thread>
 #include <vector>
 
-#include <tbb/blocked_range.h>
+#if defined(__linux__)
+#include <sched.h>
+#endif
+
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -16,6 +19,18 @@ namespace ssao {
 
 int hardware_threads() {
     return std::max(1u, std::thread::hardware_concurrency());
+}
+
+int TaskList::take() {
+    if (taken_.fetch_add(1, std::memory_order_relaxed) >= count_) return -1;
+#if defined(__linux__)
+    const bool from_back = (sched_getcpu() & 1) != 0; // -1 (unknown) counts as odd: either is fine
+#else
+    const bool from_back = false;
+#endif
+    // At most count_ takes get here, so the two ends never hand out the same task.
+    return from_back ? count_ - 1 - back_.fetch_add(1, std::memory_order_relaxed)
+                     : front_.fetch_add(1, std::memory_order_relaxed);
 }
 
 namespace {
@@ -46,13 +61,14 @@ void parallel_chunks(int threads, int count, int grain, const std::function<void
         for (int c = 0; c < chunks; ++c) body(c * grain, std::min(count, (c + 1) * grain));
         return;
     }
-    // A fixed chunk list handed out one at a time: the two vCPUs here are not equally fast, so
-    // static halves would finish at the slower core's pace.
+    // Chunks handed out one at a time, not in static halves: the two vCPUs here are not equally
+    // fast, and static halves would finish at the slower core's pace.
+    TaskList list(chunks);
     auto run = [&] {
         tbb::parallel_for(
-            tbb::blocked_range<int>(0, chunks, 1),
-            [&](const tbb::blocked_range<int>& r) {
-                for (int c = r.begin(); c != r.end(); ++c)
+            0, threads,
+            [&](int) {
+                for (int c = list.take(); c >= 0; c = list.take())
                     body(c * grain, std::min(count, (c + 1) * grain));
             },
             tbb::simple_partitioner());

@@ -202,13 +202,16 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
     const int W = params.width, H = params.height, threads = std::max(1, params.threads);
 
     // One parallel region per frame: a list of tasks (vertex chunks, triangle chunks, one merge,
-    // tiles) claimed in order from one counter, each waiting only for what it reads. A thread that
-    // joins late (waking a pool thread can take milliseconds on a loaded machine) simply claims
-    // later tasks; no thread waits for one that has not started, since every task of an earlier
-    // stage was claimed by a running thread. Outputs depend only on the task, never on who ran it.
+    // tiles) claimed stage by stage from one counter, each waiting only for what it reads. A thread
+    // that joins late (waking a pool thread can take milliseconds on a loaded machine) simply
+    // claims later tasks; no thread waits for one that has not started, since every task of an
+    // earlier stage was claimed by a running thread. Within a stage a claim takes its task from a
+    // TaskList (core/parallel.h), so each core keeps to the same bands and chunks from frame to
+    // frame. Outputs depend only on the task, never on who ran it.
     const int nv = in.vertex_chunks, nt = in.triangle_chunks, ntiles = f.s.ntiles;
     const int merge_task = nv + nt, total = merge_task + 1 + ntiles;
     std::atomic<int> next{0}, vertices_done{0}, triangles_done{0}, merged{0};
+    TaskList vertex_list(nv), setup_list(nt), tile_list(ntiles);
     std::atomic<bool> failed{false};
     std::exception_ptr error;
     std::mutex error_lock;
@@ -243,7 +246,7 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
             try {
                 if (k < nv) {
                     const int64_t a = timed ? profile_clock_ns() : 0;
-                    vertex_chunk(in, f, k);
+                    vertex_chunk(in, f, vertex_list.take());
                     if (timed) {
                         const int64_t b = profile_clock_ns();
                         mine.vertex += b - a;
@@ -253,7 +256,7 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
                 } else if (k < merge_task) {
                     if (!wait_for(vertices_done, nv, mine)) break;
                     const int64_t a = timed ? profile_clock_ns() : 0;
-                    setup_chunk(in, f, k - nv, timed ? &mine.sort : nullptr);
+                    setup_chunk(in, f, setup_list.take(), timed ? &mine.sort : nullptr);
                     if (timed) {
                         const int64_t b = profile_clock_ns();
                         mine.setup += b - a;
@@ -274,7 +277,7 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
                     merged.store(1, std::memory_order_release);
                 } else {
                     if (!wait_for(merged, 1, mine)) break;
-                    BandJob j = band_job(f, k - merge_task - 1);
+                    BandJob j = band_job(f, tile_list.take());
                     j.stride = g.depth.stride();
                     j.depth = g.depth.data();
                     j.prim = g.prim_id.data();

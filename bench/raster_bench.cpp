@@ -256,6 +256,7 @@ int main(int argc, char** argv) {
     for (int i = 2; i < argc; ++i) names.push_back(argv[i]);
     if (names.empty()) names = bench::shared_views();
     const std::string load_before = load_average();
+    const double cross_before = bench::cross_core_read_ratio();
 
     std::printf("| mesh | size | triangles | 1 thread ms | 2 threads ms | speed-up | Mtri/s (1T) | "
                 "Mtri/s (2T) | CPU ms (1T) | CPU ms (2T) |\n"
@@ -401,7 +402,9 @@ int main(int argc, char** argv) {
     // per pixel. Set-up scratch (per triangle and vertex) is kept between calls.
     std::printf(
         "\nG-buffer: %.2f bytes per pixel (20 unpadded), no other per-pixel buffer; peak RSS "
-        "of this process %.0f MiB. Load average before %s, after %s.\n",
-        bytes_per_pixel, bench::peak_rss_mib(), load_before.c_str(), load_average().c_str());
+        "of this process %.0f MiB. Load average before %s, after %s. Reading another core's "
+        "writes (bench_util.h): %.2fx before, %.2fx after.\n",
+        bytes_per_pixel, bench::peak_rss_mib(), load_before.c_str(), load_average().c_str(),
+        cross_before, bench::cross_core_read_ratio());
     return 0;
 }

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -77,7 +76,13 @@ inline double cross_core_read_ratio() {
     double best[2] = {1e30, 1e30};
     for (int r = 0; r < 7; ++r)
         for (int writer = 0; writer < 2; ++writer) {
-            if (!on_cpu(writer, [&] { std::memset(buf.data(), r + writer, n); })) return 0;
+            // One plain store per line: memset would use non-temporal stores at this size, which
+            // leave nothing in any cache.
+            const unsigned char v = static_cast<unsigned char>(r * 2 + writer);
+            if (!on_cpu(writer, [&] {
+                    for (size_t i = 0; i < n; i += 64) buf[i] = v;
+                }))
+                return 0;
             on_cpu(0, [&] {
                 const double t0 = now_ms();
                 unsigned sum = 0;

@@ -1,17 +1,19 @@
-// The seed kernel against its floor: minimal AVX2 kernels of the seed method's per-sample
-// arithmetic (nothing else: the per-pixel frame is precomputed, there is no early-out and no
-// branch), run on the same depth buffer and timed frame by frame alternating with the library's
-// kernel, at 1920x1080 and 3840x2160 with the same world radius (one size after the other: the
-// cost of 4K against 1080p, the sizes alternating, is scaling_bench's).
+// The seed kernel against its floor: minimal AVX2 and AVX-512 kernels of the seed method's
+// per-sample arithmetic (nothing else: the per-pixel frame is precomputed, there is no early-out
+// and no branch), run on the same depth buffer and timed frame by frame alternating with the
+// library's kernel, at 1920x1080 and 3840x2160 with the same world radius (one size after the
+// other: the cost of 4K against 1080p, the sizes alternating, is scaling_bench's).
 //
 //   full    every operation of a seed sample (seed_reference.cpp, steps 2-5), branch-free; its
 //           output must be the library's raw AO bit for bit, which proves it does the same work
 //   fetch   projection, the occluder fetch and the depth comparison only (no reconstruction of
 //           the occluder, no tangent-plane test, no distance falloff): what the gathers cost
 //
-// Each comes with G pixel groups of 8 interleaved per sample (independent dependency chains for
-// the out-of-order core) and with the fetch as a hardware gather or as eight scalar loads, and
-// visits the pixels as the library does (256 x 32 tiles in Morton order).
+// Each comes with G pixel groups of 8 (AVX2) or 16 (AVX-512) interleaved per sample (independent
+// dependency chains for the out-of-order core) and with the fetch as a hardware gather or as
+// scalar loads, and visits the pixels as the library does (256 x 32 tiles in Morton order). Each
+// instruction set's library kernel is measured against the floor of the same instruction set; the
+// AVX-512 rows are left out where the CPU lacks AVX-512.
 // Usage: seed_floor_bench [repeats=7] [samples=16] [radius as a fraction of the diagonal=0.05]
 //        [mesh=sponza] [sizes=both|1080|2160]
 #include <cmath>
@@ -27,6 +29,7 @@
 #include "ssao/ao/ssao.h"
 #include "ssao/ao/view_space.h"
 #include "ssao/core/parallel.h"
+#include "ssao/core/simd_path.h"
 #include "ssao/core/tiles.h"
 #include "ssao/scenes/scene.h"
 
@@ -246,22 +249,182 @@ FLOOR_AVX2 void floor_rows(const FloorJob& j, int x0, int x1, int y0, int y1) {
     }
 }
 
+// The same kernels 16 lanes wide (AVX-512F): the same operations per lane in the same order, with
+// the lane masks in mask registers.
+#define FLOOR_AVX512 __attribute__((target("avx512f")))
+
+struct Group16 {
+    __m512 px, py, pz, nx, ny, nz, tx, ty, tz, bx, by, bz, occ;
+    __mmask16 fg;
+};
+
+template <Fetch kFetch>
+FLOOR_AVX512 inline __m512 fetch16(const float* base, __m512i idx, __mmask16 valid) {
+    if constexpr (kFetch == Fetch::gather) {
+        return _mm512_mask_i32gather_ps(_mm512_set1_ps(1.0f), valid, idx, base, 4);
+    } else { // invalid lanes index texel 0, then take the fallback
+        alignas(64) int i[16];
+        _mm512_store_si512(i, idx);
+        alignas(64) float v[16];
+        for (int l = 0; l < 16; ++l) v[l] = base[i[l]];
+        return _mm512_mask_blend_ps(valid, _mm512_set1_ps(1.0f), _mm512_load_ps(v));
+    }
+}
+
+template <int G, Fetch kFetch, Work kWork>
+FLOOR_AVX512 void floor_rows16(const FloorJob& j, int x0, int x1, int y0, int y1) {
+    const PixelFrames& f = *j.f;
+    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f),
+                 half = _mm512_set1_ps(0.5f);
+    const __m512 w = _mm512_set1_ps(float(j.width)), h = _mm512_set1_ps(float(j.height));
+    const __m512 radius = _mm512_set1_ps(j.radius), bias = _mm512_set1_ps(j.bias_eye);
+    const __m512 p00 = _mm512_set1_ps(j.p00), p11 = _mm512_set1_ps(j.p11);
+    const __m512i stride = _mm512_set1_epi32(int(j.stride));
+    const __m512 samples = _mm512_set1_ps(float(j.samples));
+    for (int y = y0; y < y1; ++y) {
+        const size_t row = size_t(y) * j.stride;
+        for (int x = x0; x < x1; x += 16 * G) {
+            Group16 g[G];
+            for (int k = 0; k < G; ++k) {
+                const size_t at = row + size_t(x + 16 * k); // past the width: padding
+                g[k] = {_mm512_loadu_ps(&f.px[at]),
+                        _mm512_loadu_ps(&f.py[at]),
+                        _mm512_loadu_ps(&f.pz[at]),
+                        _mm512_loadu_ps(&f.nx[at]),
+                        _mm512_loadu_ps(&f.ny[at]),
+                        _mm512_loadu_ps(&f.nz[at]),
+                        _mm512_loadu_ps(&f.tx[at]),
+                        _mm512_loadu_ps(&f.ty[at]),
+                        _mm512_loadu_ps(&f.tz[at]),
+                        _mm512_loadu_ps(&f.bx[at]),
+                        _mm512_loadu_ps(&f.by[at]),
+                        _mm512_loadu_ps(&f.bz[at]),
+                        zero,
+                        _mm512_cmp_ps_mask(_mm512_loadu_ps(&f.foreground[at]), zero, _CMP_GT_OQ)};
+            }
+            for (int i = 0; i < j.samples; ++i) {
+                const __m512 kx = _mm512_set1_ps(j.kx[size_t(i)]),
+                             ky = _mm512_set1_ps(j.ky[size_t(i)]),
+                             kz = _mm512_set1_ps(j.kz[size_t(i)]);
+                __m512 sz[G], tex_x[G], tex_y[G], inv_w[G];
+                __mmask16 valid[G];
+                for (int k = 0; k < G; ++k) { // step 2 and 3: sample, texel, occluder
+                    const Group16& q = g[k];
+                    const __m512 dx = _mm512_add_ps(
+                        _mm512_add_ps(_mm512_mul_ps(q.tx, kx), _mm512_mul_ps(q.bx, ky)),
+                        _mm512_mul_ps(q.nx, kz));
+                    const __m512 dy = _mm512_add_ps(
+                        _mm512_add_ps(_mm512_mul_ps(q.ty, kx), _mm512_mul_ps(q.by, ky)),
+                        _mm512_mul_ps(q.ny, kz));
+                    const __m512 dz = _mm512_add_ps(
+                        _mm512_add_ps(_mm512_mul_ps(q.tz, kx), _mm512_mul_ps(q.bz, ky)),
+                        _mm512_mul_ps(q.nz, kz));
+                    const __m512 sx = _mm512_add_ps(q.px, _mm512_mul_ps(dx, radius));
+                    const __m512 sy = _mm512_add_ps(q.py, _mm512_mul_ps(dy, radius));
+                    sz[k] = _mm512_add_ps(q.pz, _mm512_mul_ps(dz, radius));
+                    const __m512 clip_w = _mm512_sub_ps(zero, sz[k]);
+                    __mmask16 v = q.fg & _mm512_cmp_ps_mask(clip_w, zero, _CMP_GT_OQ);
+                    const __m512 inv = _mm512_div_ps(one, clip_w);
+                    const __m512 ndc_x = _mm512_mul_ps(_mm512_mul_ps(p00, sx), inv);
+                    const __m512 ndc_y = _mm512_mul_ps(_mm512_mul_ps(p11, sy), inv);
+                    tex_x[k] = _mm512_maskz_roundscale_ps(
+                        __mmask16(0xffff),
+                        _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ndc_x, half), half), w),
+                        _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+                    tex_y[k] = _mm512_maskz_roundscale_ps(
+                        __mmask16(0xffff),
+                        _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(ndc_y, half), half), h),
+                        _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+                    v &= _mm512_cmp_ps_mask(tex_x[k], zero, _CMP_GE_OQ) &
+                         _mm512_cmp_ps_mask(tex_x[k], w, _CMP_LT_OQ) &
+                         _mm512_cmp_ps_mask(tex_y[k], zero, _CMP_GE_OQ) &
+                         _mm512_cmp_ps_mask(tex_y[k], h, _CMP_LT_OQ);
+                    valid[k] = v;
+                    const __m512i idx = _mm512_add_epi32(
+                        _mm512_mullo_epi32(_mm512_maskz_cvttps_epi32(
+                                               __mmask16(0xffff), _mm512_maskz_mov_ps(v, tex_y[k])),
+                                           stride),
+                        _mm512_maskz_cvttps_epi32(__mmask16(0xffff),
+                                                  _mm512_maskz_mov_ps(v, tex_x[k])));
+                    inv_w[k] = fetch16<kFetch>(j.eye_inv_w, idx, v);
+                }
+                for (int k = 0; k < G; ++k) { // steps 4 and 5: depth test, falloff
+                    Group16& q = g[k];
+                    if constexpr (kWork == Work::fetch_only) {
+                        const __mmask16 occluded =
+                            valid[k] & _mm512_cmp_ps_mask(_mm512_sub_ps(zero, inv_w[k]),
+                                                          _mm512_add_ps(sz[k], bias), _CMP_GE_OQ);
+                        q.occ = _mm512_add_ps(q.occ, _mm512_maskz_mov_ps(occluded, one));
+                    } else {
+                        const __m512 ox =
+                            _mm512_sub_ps(_mm512_mul_ps(_mm512_add_ps(tex_x[k], half),
+                                                        _mm512_set1_ps(j.two_over_width)),
+                                          one);
+                        const __m512 oy =
+                            _mm512_sub_ps(_mm512_mul_ps(_mm512_add_ps(tex_y[k], half),
+                                                        _mm512_set1_ps(j.two_over_height)),
+                                          one);
+                        const __m512 oxe =
+                            _mm512_mul_ps(_mm512_mul_ps(ox, _mm512_set1_ps(j.inv_p00)), inv_w[k]);
+                        const __m512 oye =
+                            _mm512_mul_ps(_mm512_mul_ps(oy, _mm512_set1_ps(j.inv_p11)), inv_w[k]);
+                        const __m512 oze = _mm512_sub_ps(zero, inv_w[k]);
+                        const __m512 ddx = _mm512_sub_ps(oxe, q.px), ddy = _mm512_sub_ps(oye, q.py),
+                                     ddz = _mm512_sub_ps(oze, q.pz);
+                        __mmask16 occluded =
+                            _mm512_cmp_ps_mask(oze, _mm512_add_ps(sz[k], bias), _CMP_GE_OQ);
+                        const __m512 dn = _mm512_add_ps(
+                            _mm512_add_ps(_mm512_mul_ps(ddx, q.nx), _mm512_mul_ps(ddy, q.ny)),
+                            _mm512_mul_ps(ddz, q.nz));
+                        occluded &= _mm512_cmp_ps_mask(dn, bias, _CMP_GT_OQ) & valid[k];
+                        const __m512 dist = _mm512_maskz_sqrt_ps(
+                            __mmask16(0xffff), _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ddx, ddx),
+                                                                           _mm512_mul_ps(ddy, ddy)),
+                                                             _mm512_mul_ps(ddz, ddz)));
+                        const __m512 t = _mm512_mul_ps(dist, _mm512_set1_ps(j.inv_radius));
+                        const __mmask16 near = _mm512_cmp_ps_mask(t, one, _CMP_LT_OQ);
+                        q.occ = _mm512_add_ps(
+                            q.occ, _mm512_maskz_mov_ps(occluded & near, _mm512_sub_ps(one, t)));
+                    }
+                }
+            }
+            for (int k = 0; k < G && x + 16 * k < x1; ++k) {
+                const __m512 ao = _mm512_sub_ps(one, _mm512_div_ps(g[k].occ, samples));
+                _mm512_storeu_ps(j.out + row + size_t(x + 16 * k),
+                                 _mm512_mask_blend_ps(g[k].fg, one, ao));
+            }
+        }
+    }
+}
+
 using RowsFn = void (*)(const FloorJob&, int, int, int, int);
 
 struct Kernel {
     const char* name;
+    SimdPath isa;   // the library's path for its own row; the floor kernels' instruction set
     RowsFn rows;    // nullptr: the library's compute_ao
     bool same_bits; // must equal the library's raw AO
 };
 
+constexpr SimdPath kAvx2 = SimdPath::avx2, kAvx512 = SimdPath::avx512;
 const Kernel kKernels[] = {
-    {"library seed kernel (avx2)", nullptr, true},
-    {"full, 8 groups, gather", floor_rows<8, Fetch::gather, Work::full>, true},
-    {"full, 4 groups, gather", floor_rows<4, Fetch::gather, Work::full>, true},
-    {"full, 1 group, gather", floor_rows<1, Fetch::gather, Work::full>, true},
-    {"full, 8 groups, scalar loads", floor_rows<8, Fetch::scalar_loads, Work::full>, true},
-    {"fetch, 8 groups, gather", floor_rows<8, Fetch::gather, Work::fetch_only>, false},
-    {"fetch, 8 groups, scalar loads", floor_rows<8, Fetch::scalar_loads, Work::fetch_only>, false},
+    {"library seed kernel (avx2)", kAvx2, nullptr, true},
+    {"full, 8 groups, gather", kAvx2, floor_rows<8, Fetch::gather, Work::full>, true},
+    {"full, 4 groups, gather", kAvx2, floor_rows<4, Fetch::gather, Work::full>, true},
+    {"full, 1 group, gather", kAvx2, floor_rows<1, Fetch::gather, Work::full>, true},
+    {"full, 8 groups, scalar loads", kAvx2, floor_rows<8, Fetch::scalar_loads, Work::full>, true},
+    {"fetch, 8 groups, gather", kAvx2, floor_rows<8, Fetch::gather, Work::fetch_only>, false},
+    {"fetch, 8 groups, scalar loads", kAvx2, floor_rows<8, Fetch::scalar_loads, Work::fetch_only>,
+     false},
+    {"library seed kernel (avx512)", kAvx512, nullptr, true},
+    {"full, 4 groups of 16, gather", kAvx512, floor_rows16<4, Fetch::gather, Work::full>, true},
+    {"full, 2 groups of 16, gather", kAvx512, floor_rows16<2, Fetch::gather, Work::full>, true},
+    {"full, 4 groups of 16, scalar loads", kAvx512,
+     floor_rows16<4, Fetch::scalar_loads, Work::full>, true},
+    {"fetch, 4 groups of 16, gather", kAvx512, floor_rows16<4, Fetch::gather, Work::fetch_only>,
+     false},
+    {"fetch, 4 groups of 16, scalar loads", kAvx512,
+     floor_rows16<4, Fetch::scalar_loads, Work::fetch_only>, false},
 };
 constexpr int kKernelCount = int(sizeof kKernels / sizeof kKernels[0]);
 
@@ -283,6 +446,9 @@ int main(int argc, char** argv) {
         std::printf("seed_floor_bench: the floor kernels need AVX2, which this CPU lacks\n");
         return 0;
     }
+    // The AVX-512 rows where the CPU has it and the library would run its avx512 path.
+    const bool with_avx512 = simd_path_supported(SimdPath::avx512);
+    auto runs = [&](const Kernel& k) { return k.isa == kAvx2 || with_avx512; };
     Scene scene = load_scene(bench::shared_meshes() / (mesh + ".view"));
     SsaoParams p;
     p.sampling.samples = samples;
@@ -303,8 +469,8 @@ int main(int argc, char** argv) {
                 mesh.c_str(), samples, double(p.occlusion.radius), double(radius_fraction),
                 double(p.occlusion.bias), repeats);
     std::printf(
-        "| size | kernel | ms | ns per pixel-sample | / floor (fastest full kernel) | same bits "
-        "as the library |\n|---|---|---:|---:|---:|---|\n");
+        "| size | kernel | ms | ns per pixel-sample | / floor (fastest full kernel of its "
+        "instruction set) | same bits as the library (avx2) |\n|---|---|---:|---:|---:|---|\n");
     int status = 0;
     const std::pair<int, int> sizes[] = {{1920, 1080}, {3840, 2160}};
     for (int s = 0; s < 2; ++s) {
@@ -343,9 +509,10 @@ int main(int argc, char** argv) {
         std::vector<std::vector<double>> t(kKernelCount);
         for (int r = -1; r < repeats; ++r)
             for (int k = 0; k < kKernelCount; ++k) {
+                if (!runs(kKernels[k])) continue;
                 const double a = bench::now_ms();
                 if (!kKernels[k].rows) {
-                    compute_ao(g, proj, p, SimdPath::avx2, 2, out[size_t(k)], ws);
+                    compute_ao(g, proj, p, kKernels[k].isa, 2, out[size_t(k)], ws);
                 } else {
                     out[size_t(k)].resize(W, H);
                     j.out = out[size_t(k)].data();
@@ -361,12 +528,20 @@ int main(int argc, char** argv) {
                 if (r >= 0) t[size_t(k)].push_back(ms);
             }
         const double px_samples = double(W) * double(H) * double(samples);
-        // The floor: the fastest kernel that does all of the work.
-        double floor_ms = 0;
-        for (int k = 1; k < kKernelCount; ++k)
-            if (kKernels[k].same_bits && (floor_ms == 0 || bench::median(t[size_t(k)]) < floor_ms))
-                floor_ms = bench::median(t[size_t(k)]);
+        // The floor of each instruction set: its fastest floor kernel that does all of the work.
+        auto floor_of = [&](SimdPath isa) {
+            double floor_ms = 0;
+            for (int k = 0; k < kKernelCount; ++k) {
+                const Kernel& kk = kKernels[k];
+                if (!runs(kk) || kk.isa != isa || !kk.rows || !kk.same_bits) continue;
+                const double ms = bench::median(t[size_t(k)]);
+                if (floor_ms == 0 || ms < floor_ms) floor_ms = ms;
+            }
+            return floor_ms;
+        };
         for (int k = 0; k < kKernelCount; ++k) {
+            if (!runs(kKernels[k])) continue;
+            const double floor_ms = floor_of(kKernels[k].isa);
             const double ms = bench::median(t[size_t(k)]);
             const bool same = same_bits(out[size_t(k)], out[0]);
             if (kKernels[k].same_bits && !same) status = 1;

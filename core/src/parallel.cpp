@@ -24,9 +24,10 @@ int hardware_threads() {
 int TaskList::take() {
     if (taken_.fetch_add(1, std::memory_order_relaxed) >= count_) return -1;
 #if defined(__linux__)
-    const bool from_back = (sched_getcpu() & 1) != 0; // -1 (unknown) counts as odd: either is fine
+    const bool from_back = both_ends_ && (sched_getcpu() & 1) != 0; // -1 (unknown) counts as odd
 #else
     const bool from_back = false;
+    (void)both_ends_;
 #endif
     // At most count_ takes get here, so the two ends never hand out the same task.
     return from_back ? count_ - 1 - back_.fetch_add(1, std::memory_order_relaxed)

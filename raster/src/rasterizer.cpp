@@ -211,7 +211,8 @@ void rasterize(const Mesh& mesh, const glm::mat4& view, const glm::mat4& project
     const int nv = in.vertex_chunks, nt = in.triangle_chunks, ntiles = f.s.ntiles;
     const int merge_task = nv + nt, total = merge_task + 1 + ntiles;
     std::atomic<int> next{0}, vertices_done{0}, triangles_done{0}, merged{0};
-    TaskList vertex_list(nv), setup_list(nt), tile_list(ntiles);
+    TaskList vertex_list(nv, threads > 1), setup_list(nt, threads > 1),
+        tile_list(ntiles, threads > 1);
     std::atomic<bool> failed{false};
     std::exception_ptr error;
     std::mutex error_lock;

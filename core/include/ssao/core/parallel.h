@@ -17,13 +17,15 @@ int hardware_threads();
 // written by the other core read 2.5x slower). Who takes a task never changes what it computes.
 class TaskList {
   public:
-    explicit TaskList(int count) : count_(count) {}
+    // both_ends false: every task from the front, in order (one worker: nothing to keep apart).
+    explicit TaskList(int count, bool both_ends = true) : count_(count), both_ends_(both_ends) {}
     // The next task, or -1 when all `count` have been handed out.
     int take();
 
   private:
     std::atomic<int> taken_{0}, front_{0}, back_{0};
     int count_;
+    bool both_ends_;
 };
 
 // Calls body(begin, end) over [0, count) in chunks of `grain`, handed out dynamically (a TaskList)

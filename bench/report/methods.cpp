@@ -36,6 +36,10 @@ std::vector<MethodConfig> method_configs() {
     };
     const float t = BlurParams{}.plane_tolerance;
     const Variant variants[] = {
+        // At about the seed preset's budget: 8 steps per pixel or fewer.
+        {1, 4, 2, BlurMode::plane, 3, t},
+        {2, 4, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
+        {1, 8, 2, BlurMode::plane, 3, t, 0.0f, 0.0f, 2},
         {1, 8, 2, BlurMode::plane, 3, t},
         {1, 16, 2, BlurMode::plane, 3, t},
         {2, 8, 2, BlurMode::plane, 3, t},

@@ -237,6 +237,7 @@ int race(int argc, char** argv) {
     if (o.heavy) wargs.push_back("--heavy");
     const std::string method = o.accurate ? std::string("horizon 3 x 16, coarse from 16 px")
                                           : "seed " + std::to_string(o.samples) + " samples";
+    const double cross_before = bench::cross_core_read_ratio();
     std::printf("race: %s, %dx%d, %zu triangles, %s, radius %g, %s blur; %d timed runs each "
                 "(after 2 untimed), ours and llvmpipe alternating; medians in ms\n",
                 o.heavy ? "heavy scene (generated)" : o.file.c_str(), o.width, o.height,
@@ -281,6 +282,8 @@ int race(int argc, char** argv) {
         "\nratio = llvmpipe / ours (how many times faster ours is); frame = median of per-run "
         "sums. llvmpipe with LP_NUM_THREADS=2 also runs vertex shading and binning on its "
         "calling thread.\n");
+    std::printf("\nReading another core's writes (bench_util.h): %.2fx before, %.2fx after.\n",
+                cross_before, bench::cross_core_read_ratio());
     return 0;
 }
 

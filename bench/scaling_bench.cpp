@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     for (int i = 2; i < argc; ++i) names.push_back(argv[i]);
     if (names.empty()) names = {"sponza"};
+    const double cross_before = bench::cross_core_read_ratio();
     std::printf("AO pass (no blur), 2 threads, SIMD path %s, median of %d frames, the two sizes "
                 "alternating\n\n| mesh | configuration | 1920x1080 ms | 3840x2160 ms | ns per "
                 "pixel-sample 1080p | 2160p | 2160p / 1080p per pixel |\n|---|---|---:|---:|---:|"
@@ -95,5 +96,7 @@ int main(int argc, char** argv) {
             std::fflush(stdout);
         }
     }
+    std::printf("\nReading another core's writes (bench_util.h): %.2fx before, %.2fx after.\n",
+                cross_before, bench::cross_core_read_ratio());
     return 0;
 }

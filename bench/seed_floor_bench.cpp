@@ -449,6 +449,7 @@ int main(int argc, char** argv) {
     // The AVX-512 rows where the CPU has it and the library would run its avx512 path.
     const bool with_avx512 = simd_path_supported(SimdPath::avx512);
     auto runs = [&](const Kernel& k) { return k.isa == kAvx2 || with_avx512; };
+    const double cross_before = bench::cross_core_read_ratio();
     Scene scene = load_scene(bench::shared_meshes() / (mesh + ".view"));
     SsaoParams p;
     p.sampling.samples = samples;
@@ -552,6 +553,8 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
     }
     if (status) std::printf("\nFAILED: a full floor kernel did not give the library's bits\n");
+    std::printf("\nReading another core's writes (bench_util.h): %.2fx before, %.2fx after.\n",
+                cross_before, bench::cross_core_read_ratio());
     return status;
 }
 
